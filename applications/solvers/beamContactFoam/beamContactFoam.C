@@ -1,0 +1,121 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Application
+    beamContactFoam
+
+Group
+    grpSolidMechanicsSolvers
+
+Description
+    Quasi-static solver for geometrically exact (Simo-Reissner) beams,
+    discretised by cell-centred finite volumes. Pseudo-time is the load
+    parameter: each time step is solved by Newton-Raphson on the fully
+    coupled system of all beams.
+
+    Reads constant/beamProperties, 0/W, 0/Theta and the newton dictionary
+    of system/fvSolution. A step that does not converge writes the last
+    converged state and stops with a non-zero exit status.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "beamModel.H"
+#include "newtonSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Quasi-static finite volume solver for Simo-Reissner beams"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    beamModel beams(mesh);
+    newtonSolver newton(mesh.solutionDict().subDict("newton"));
+
+    OFstream* newtonLog = nullptr;
+    autoPtr<OFstream> newtonLogPtr;
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        const scalar lastTime = runTime.value();
+        const label lastIndex = runTime.timeIndex();
+
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl;
+
+        if (!newton.solve(beams, runTime.value()))
+        {
+            beams.restoreState();
+            runTime.setTime(lastTime, lastIndex);
+            beams.updateFields();
+            runTime.writeNow();
+            beams.writePoints();
+
+            FatalErrorInFunction
+                << "Newton did not converge at time " << runTime.timeName()
+                << " + deltaT within " << newton.maxIterations()
+                << " iterations (last |R| = " << newton.residual()
+                << ", |phi| = " << newton.correction() << ")." << nl
+                << "Wrote the last converged state, time "
+                << runTime.timeName() << nl
+                << exit(FatalError);
+        }
+
+        beams.storeState();
+        beams.updateFields();
+        beams.writeEnds();
+
+        if (!newtonLog)
+        {
+            newtonLogPtr.reset
+            (
+                new OFstream
+                (
+                    runTime.globalPath()/"postProcessing"
+                   /runTime.timeName(runTime.startTime().value())
+                   /"newton.dat"
+                )
+            );
+            newtonLog = newtonLogPtr.get();
+            *newtonLog << "# time iterations residual correction" << nl;
+        }
+        *newtonLog
+            << runTime.value() << ' ' << newton.iterations() << ' '
+            << newton.residual() << ' ' << newton.correction() << endl;
+
+        Info<< "    converged in " << newton.iterations() << " iterations"
+            << nl;
+
+        if (runTime.writeTime())
+        {
+            runTime.write();
+            beams.writePoints();
+        }
+
+        runTime.printExecutionTime(Info);
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

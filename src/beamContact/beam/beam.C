@@ -1,0 +1,310 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beam.H"
+#include "rotationTools.H"
+#include "dictionaryChecks.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beam::setReference()
+{
+    const scalar L = centreline_->length();
+    dL_ = L/nCells_;
+
+    forAll(r0_, i)
+    {
+        const scalar s = (i + 0.5)*dL_;
+        r0_[i] = centreline_->position(s);
+        Lambda0_[i] = centreline_->triad(s);
+    }
+    r0End_[0] = centreline_->position(0);
+    r0End_[1] = centreline_->position(L);
+    Lambda0End_[0] = centreline_->triad(0);
+    Lambda0End_[1] = centreline_->triad(L);
+
+    // Reference strains: the discrete reference state is stress free
+    beamFace::referenceStrains
+    (
+        r0End_[0], Lambda0End_[0], r0_[0], Lambda0_[0], 0.5*dL_, 0,
+        Gamma0_[0], K0_[0]
+    );
+    for (label fi = 1; fi < nCells_; ++fi)
+    {
+        beamFace::referenceStrains
+        (
+            r0_[fi - 1], Lambda0_[fi - 1], r0_[fi], Lambda0_[fi], dL_, 0.5,
+            Gamma0_[fi], K0_[fi]
+        );
+    }
+    beamFace::referenceStrains
+    (
+        r0_[nCells_ - 1], Lambda0_[nCells_ - 1], r0End_[1], Lambda0End_[1],
+        0.5*dL_, 1, Gamma0_[nCells_], K0_[nCells_]
+    );
+
+    // Current state = reference
+    w_ = Zero;
+    Lambda_ = Lambda0_;
+    for (label e = 0; e < 2; ++e)
+    {
+        end_[e] = endNode{r0End_[e], Lambda0End_[e], Zero, Zero, Zero};
+    }
+}
+
+
+void Foam::beam::addFace
+(
+    const label fi,
+    beamSystem& system,
+    const bool jac
+) const
+{
+    const beamFace& f = faces_[fi];
+    const scalar h = 0.5*dL_;
+    const vector rxn = f.dr ^ f.n;
+
+    // Rows: cell left of the face (face is its east, sign +1) and right
+    const label cellL = (fi > 0) ? start_ + fi - 1 : -1;
+    const label cellR = (fi < nCells_) ? start_ + fi : -1;
+
+    // Derivative blocks w.r.t. the unknowns of the left and right cells;
+    // an end node is folded into its cell by the chain rule
+    FixedList<tensor, 4> dn(f.dn), dm(f.dm), drxn(f.drxn);
+
+    if (jac && cellL < 0)
+    {
+        const endNode& b = end_[0];
+        for (FixedList<tensor, 4>* d : {&dn, &dm, &drxn})
+        {
+            FixedList<tensor, 4>& D = *d;
+            D[beamFace::psiR] +=
+                (D[beamFace::wL] & b.Gwpsi) + (D[beamFace::psiL] & b.Gpsipsi);
+            D[beamFace::wR] += (D[beamFace::wL] & b.Gww);
+        }
+    }
+    if (jac && cellR < 0)
+    {
+        const endNode& b = end_[1];
+        for (FixedList<tensor, 4>* d : {&dn, &dm, &drxn})
+        {
+            FixedList<tensor, 4>& D = *d;
+            D[beamFace::psiL] +=
+                (D[beamFace::wR] & b.Gwpsi) + (D[beamFace::psiR] & b.Gpsipsi);
+            D[beamFace::wL] += (D[beamFace::wR] & b.Gww);
+        }
+    }
+
+    const label rows[2] = {cellL, cellR};
+    const scalar signs[2] = {1, -1};
+
+    for (label ri = 0; ri < 2; ++ri)
+    {
+        const label row = rows[ri];
+        if (row < 0)
+        {
+            continue;
+        }
+        const scalar s = signs[ri];
+        system.addResidual(row, s*f.n, s*f.m + h*rxn);
+
+        if (!jac)
+        {
+            continue;
+        }
+        for (label side = 0; side < 2; ++side)
+        {
+            const label col = rows[side];
+            if (col < 0)
+            {
+                continue;
+            }
+            const label w = (side == 0) ? beamFace::wL : beamFace::wR;
+            const label p = (side == 0) ? beamFace::psiL : beamFace::psiR;
+
+            beamSystem::block& B = system(row, col);
+            B.nw += s*dn[w];
+            B.npsi += s*dn[p];
+            B.mw += s*dm[w] + h*drxn[w];
+            B.mpsi += s*dm[p] + h*drxn[p];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beam::beam
+(
+    const word& name,
+    const dictionary& dict,
+    const label start
+)
+:
+    name_(name),
+    start_(start),
+    nCells_(dictionaryChecks::getPositiveLabel(dict, "nCells")),
+    centreline_(beamCentreline::New(dict.subDict("centreline"))),
+    section_(dict.subDict("crossSection"), dict.subDict("material")),
+    lineLoad_(),
+    dL_(0),
+    r0_(nCells_),
+    Lambda0_(nCells_),
+    Gamma0_(nCells_ + 1),
+    K0_(nCells_ + 1),
+    w_(nCells_),
+    Lambda_(nCells_),
+    faces_(nCells_ + 1),
+    endW_(),
+    endTheta_()
+{
+    dictionaryChecks::checkKeywords
+    (
+        dict,
+        {"nCells", "centreline", "crossSection", "material", "lineLoad",
+         "lineLoadCoeffs"}
+    );
+
+    for (label e = 0; e < 2; ++e)
+    {
+        endW_[e] = nullptr;
+        endTheta_[e] = nullptr;
+    }
+
+    if (dict.found("lineLoad"))
+    {
+        lineLoad_ = Function1<vector>::New("lineLoad", dict);
+    }
+
+    setReference();
+
+    // Faces of the reference state (for the sections before any solve)
+    forAll(faces_, fi)
+    {
+        const bool first = (fi == 0);
+        const bool last = (fi == nCells_);
+        faces_[fi].evaluate
+        (
+            first ? r0End_[0] : r0_[fi - 1],
+            first ? Lambda0End_[0] : Lambda0_[fi - 1],
+            last ? r0End_[1] : r0_[fi],
+            last ? Lambda0End_[1] : Lambda0_[fi],
+            (first || last) ? 0.5*dL_ : dL_,
+            first ? 0 : (last ? 1 : 0.5),
+            Gamma0_[fi], K0_[fi], section_.CN(), section_.CM(), false
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::beam::setState(const vectorField& w, const vectorField& theta)
+{
+    w_ = w;
+    forAll(Lambda_, i)
+    {
+        Lambda_[i] = rotation::exp(theta[i]) & Lambda0_[i];
+    }
+}
+
+
+void Foam::beam::correct(const UList<vector>& dw, const UList<vector>& dpsi)
+{
+    forAll(w_, i)
+    {
+        w_[i] += dw[start_ + i];
+        Lambda_[i] =
+            rotation::orthonormalise
+            (
+                rotation::exp(dpsi[start_ + i]) & Lambda_[i]
+            );
+    }
+}
+
+
+void Foam::beam::assemble
+(
+    const scalar t,
+    beamSystem& system,
+    const bool jac
+)
+{
+    updateEnd(0, t);
+    updateEnd(1, t);
+
+    const vector& CN = section_.CN();
+    const vector& CM = section_.CM();
+
+    forAll(faces_, fi)
+    {
+        const bool first = (fi == 0);
+        const bool last = (fi == nCells_);
+
+        const vector rL = first ? end_[0].r : r0_[fi - 1] + w_[fi - 1];
+        const vector rR = last ? end_[1].r : r0_[fi] + w_[fi];
+
+        faces_[fi].evaluate
+        (
+            rL,
+            first ? end_[0].Lambda : Lambda_[fi - 1],
+            rR,
+            last ? end_[1].Lambda : Lambda_[fi],
+            (first || last) ? 0.5*dL_ : dL_,
+            first ? 0 : (last ? 1 : 0.5),
+            Gamma0_[fi], K0_[fi], CN, CM, jac
+        );
+        addFace(fi, system, jac);
+    }
+
+    if (lineLoad_.valid())
+    {
+        const vector f = lineLoad_->value(t)*dL_;
+        for (label i = 0; i < nCells_; ++i)
+        {
+            system.addResidual(start_ + i, f, Zero);
+        }
+    }
+}
+
+
+void Foam::beam::sections(vectorField& centres, tensorField& triads) const
+{
+    centres.setSize(nCells_ + 1);
+    triads.setSize(nCells_ + 1);
+
+    centres[0] = end_[0].r;
+    triads[0] = end_[0].Lambda;
+    for (label fi = 1; fi < nCells_; ++fi)
+    {
+        centres[fi] =
+            0.5*(r0_[fi - 1] + w_[fi - 1] + r0_[fi] + w_[fi]);
+        triads[fi] = faces_[fi].Lambda;
+    }
+    centres[nCells_] = end_[1].r;
+    triads[nCells_] = end_[1].Lambda;
+}
+
+
+void Foam::beam::cellResultants(vectorField& n, vectorField& m) const
+{
+    n.setSize(nCells_);
+    m.setSize(nCells_);
+    forAll(n, i)
+    {
+        n[i] = 0.5*(faces_[i].n + faces_[i + 1].n);
+        m[i] = 0.5*(faces_[i].m + faces_[i + 1].m);
+    }
+}
+
+
+// ************************************************************************* //

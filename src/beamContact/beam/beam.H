@@ -1,0 +1,296 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beam
+
+Description
+    One Simo-Reissner beam discretised by cell-centred finite volumes: a
+    chain of nCells equal cells along the reference centreline, unknowns
+    (dw, dpsi) per cell, displacement updated additively and the rotation
+    tensor multiplicatively, Lambda <- exp(dpsi) Lambda.
+
+    Cell balance (paper Eqs. 5-6), faces w and e:
+        n_e - n_w + f L_C = 0,
+        m_e - m_w + L_C/2 (r'_e x n_e + r'_w x n_w) + t L_C = 0.
+
+    End faces are evaluated like inner faces between the end cell and an
+    end node half a cell away. The end node takes its displacement and
+    rotation from the end conditions: prescribed, or reconstructed from the
+    prescribed force and moment (Gamma_b = C_N^-1 Lambda_b^T n_b,
+    K_b = K0_b + C_M^-1 Lambda_b^T m_b), so that the face reproduces the
+    load exactly and its linearisation follows by the chain rule.
+
+Usage
+    One sub-dictionary per beam in the \c beams dictionary of
+    constant/beamProperties:
+    \table
+        Property     | Description                         | Required | Default
+        nCells       | number of cells > 0                 | yes      |
+        centreline   | reference centreline (beamCentreline) | yes    |
+        crossSection | cross-section (beamSection)         | yes      |
+        material     | material (beamSection)              | yes      |
+        lineLoad     | dead distributed load (N/m), Function1 of time | no | none
+    \endtable
+
+SourceFiles
+    beam.C
+    beamEnds.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beam_H
+#define beam_H
+
+#include "beamCentreline.H"
+#include "beamSection.H"
+#include "beamFace.H"
+#include "beamSystem.H"
+#include "Function1.H"
+#include "vectorField.H"
+#include "tensorField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class beamEndFvPatchVectorField;
+
+/*---------------------------------------------------------------------------*                             Class beam Declaration
+\*---------------------------------------------------------------------------*/
+
+class beam
+{
+public:
+
+    //- State of an end node and its derivative w.r.t. the end cell
+    struct endNode
+    {
+        vector r;
+        tensor Lambda;
+
+        //- d(dw_b)/d(dw_C), d(dw_b)/d(dpsi_C), d(dpsi_b)/d(dpsi_C)
+        tensor Gww, Gwpsi, Gpsipsi;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- Name (cellZone and patch prefix)
+        word name_;
+
+        //- Index of the first cell in the global numbering
+        label start_;
+
+        //- Number of cells
+        label nCells_;
+
+        //- Reference centreline
+        autoPtr<beamCentreline> centreline_;
+
+        //- Cross-section and material
+        beamSection section_;
+
+        //- Optional dead line load (N/m)
+        autoPtr<Function1<vector>> lineLoad_;
+
+        //- Cell length
+        scalar dL_;
+
+
+        // Reference configuration
+
+            //- Cell centres and triads
+            vectorField r0_;
+            tensorField Lambda0_;
+
+            //- End nodes (0 = start, 1 = end)
+            FixedList<vector, 2> r0End_;
+            FixedList<tensor, 2> Lambda0End_;
+
+            //- Reference strains of the nCells + 1 faces
+            //- (face 0 = start, face i between cells i-1 and i)
+            vectorField Gamma0_;
+            vectorField K0_;
+
+
+        // Current configuration
+
+            vectorField w_;
+            tensorField Lambda_;
+
+            //- End nodes and their derivatives
+            FixedList<endNode, 2> end_;
+
+            //- Evaluated faces (nCells + 1)
+            List<beamFace> faces_;
+
+
+        //- End conditions (0 = start, 1 = end) of W and Theta
+        FixedList<const beamEndFvPatchVectorField*, 2> endW_;
+        FixedList<const beamEndFvPatchVectorField*, 2> endTheta_;
+
+
+    // Private Member Functions
+
+        //- Build the reference configuration
+        void setReference();
+
+        //- Update the end node of end e (0, 1) at time t
+        void updateEnd(const label e, const scalar t);
+
+        //- Add the contributions of face fi to the residual/Jacobian
+        void addFace(const label fi, beamSystem& system, const bool jac) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from name, dictionary and global index of first cell
+        beam(const word& name, const dictionary& dict, const label start);
+
+        //- No copy construct
+        beam(const beam&) = delete;
+
+
+    // Member Functions
+
+        // Access
+
+            const word& name() const
+            {
+                return name_;
+            }
+
+            label start() const
+            {
+                return start_;
+            }
+
+            label nCells() const
+            {
+                return nCells_;
+            }
+
+            scalar cellLength() const
+            {
+                return dL_;
+            }
+
+            scalar length() const
+            {
+                return nCells_*dL_;
+            }
+
+            const beamSection& section() const
+            {
+                return section_;
+            }
+
+            const vectorField& r0() const
+            {
+                return r0_;
+            }
+
+            const tensorField& Lambda0() const
+            {
+                return Lambda0_;
+            }
+
+            const vectorField& w() const
+            {
+                return w_;
+            }
+
+            const tensorField& Lambda() const
+            {
+                return Lambda_;
+            }
+
+            //- End node (0 = start, 1 = end)
+            const endNode& end(const label e) const
+            {
+                return end_[e];
+            }
+
+            const vector& r0End(const label e) const
+            {
+                return r0End_[e];
+            }
+
+            const tensor& Lambda0End(const label e) const
+            {
+                return Lambda0End_[e];
+            }
+
+            //- Evaluated faces
+            const List<beamFace>& faces() const
+            {
+                return faces_;
+            }
+
+
+        // State
+
+            //- Set the end conditions from the patch fields
+            void setEnds
+            (
+                const beamEndFvPatchVectorField& wStart,
+                const beamEndFvPatchVectorField& wEnd,
+                const beamEndFvPatchVectorField& thetaStart,
+                const beamEndFvPatchVectorField& thetaEnd
+            );
+
+            //- Set the state from cell displacements and rotation vectors
+            void setState(const vectorField& w, const vectorField& theta);
+
+            //- Access the state (for storing and restoring)
+            vectorField& wRef()
+            {
+                return w_;
+            }
+
+            tensorField& LambdaRef()
+            {
+                return Lambda_;
+            }
+
+            //- Apply the Newton corrections of the cells of this beam
+            void correct(const UList<vector>& dw, const UList<vector>& dpsi);
+
+
+        // Evaluation
+
+            //- Evaluate the end nodes and faces at time t and add the
+            //- residual (and Jacobian) contributions to the system
+            void assemble(const scalar t, beamSystem& system, const bool jac);
+
+            //- Centres and triads of the nCells + 1 cross-sections
+            //- (end nodes and inner faces) of the current state
+            void sections(vectorField& centres, tensorField& triads) const;
+
+            //- Cell force and moment resultants (mean of the two faces)
+            void cellResultants(vectorField& n, vectorField& m) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

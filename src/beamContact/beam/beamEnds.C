@@ -1,0 +1,122 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beam.H"
+#include "beamEndFvPatchVectorField.H"
+#include "rotationTools.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::beam::setEnds
+(
+    const beamEndFvPatchVectorField& wStart,
+    const beamEndFvPatchVectorField& wEnd,
+    const beamEndFvPatchVectorField& thetaStart,
+    const beamEndFvPatchVectorField& thetaEnd
+)
+{
+    endW_[0] = &wStart;
+    endW_[1] = &wEnd;
+    endTheta_[0] = &thetaStart;
+    endTheta_[1] = &thetaEnd;
+}
+
+
+void Foam::beam::updateEnd(const label e, const scalar t)
+{
+    using rotation::spin;
+
+    // The end node lies half a cell beyond the end cell: sigma = -1 at the
+    // start (node left of the face), +1 at the end (node right of it)
+    const scalar sigma = (e == 0) ? -1 : 1;
+    const label cell = (e == 0) ? 0 : nCells_ - 1;
+    const label fi = (e == 0) ? 0 : nCells_;
+    const scalar Lf = 0.5*dL_;
+
+    const vector& CN = section_.CN();
+    const vector& CM = section_.CM();
+    const tensor CNinv(1/CN.x(), 0, 0, 0, 1/CN.y(), 0, 0, 0, 1/CN.z());
+    const tensor CMinv(1/CM.x(), 0, 0, 0, 1/CM.y(), 0, 0, 0, 1/CM.z());
+
+    const tensor& LambdaC = Lambda_[cell];
+    const vector rC = r0_[cell] + w_[cell];
+
+    endNode& b = end_[e];
+    const beamEndFvPatchVectorField& bcW = *endW_[e];
+    const beamEndFvPatchVectorField& bcTheta = *endTheta_[e];
+
+    // Rotation: prescribed, or from the moment m_b = sigma*M:
+    // phi = Lf (K0 + C_M^-1 Lambda_b^T m_b), Lambda_b = Lambda_C exp(sigma phi)
+    tensor P(Zero);
+    if (bcTheta.fixesValue())
+    {
+        b.Lambda = rotation::exp(bcTheta.function(t)) & Lambda0End_[e];
+    }
+    else
+    {
+        const vector mb = sigma*bcTheta.function(t);
+        vector phi = Lf*K0_[fi];
+        for (label iter = 0; iter < 100; ++iter)
+        {
+            b.Lambda = LambdaC & rotation::exp(sigma*phi);
+            const vector phiNew = Lf*(K0_[fi] + (CMinv & (b.Lambda.T() & mb)));
+            const scalar change = mag(phiNew - phi);
+            phi = phiNew;
+            if (change < 1e-15*(1 + mag(phi)))
+            {
+                break;
+            }
+        }
+        b.Lambda = LambdaC & rotation::exp(sigma*phi);
+
+        // dpsi_b = dpsi_C + sigma Lambda_C J(sigma phi) dphi,
+        // dphi = Q dpsi_b
+        const tensor Q = Lf*(CMinv & b.Lambda.T() & spin(mb));
+        P = inv
+        (
+            tensor::I
+          - sigma*(LambdaC & rotation::leftJacobian(sigma*phi) & Q)
+        );
+    }
+    b.Gpsipsi = P;
+
+    // Position: prescribed, or from the force n_b (dead or follower):
+    // r' = Lambda_b (Gamma0 + C_N^-1 Lambda_b^T n_b), r_b = r_C + sigma Lf r'
+    if (bcW.fixesValue())
+    {
+        b.r = r0End_[e] + bcW.function(t);
+        b.Gww = Zero;
+        b.Gwpsi = Zero;
+    }
+    else
+    {
+        const vector F = bcW.function(t);
+        const bool follower = bcW.follower();
+        const vector nb =
+            sigma*(follower ? (b.Lambda & (Lambda0End_[e].T() & F)) : F);
+
+        const vector dr =
+            b.Lambda & (Gamma0_[fi] + (CNinv & (b.Lambda.T() & nb)));
+        b.r = rC + sigma*Lf*dr;
+
+        tensor Y = -spin(dr);
+        if (!follower)
+        {
+            Y += b.Lambda & CNinv & b.Lambda.T() & spin(nb);
+        }
+        b.Gww = tensor::I;
+        b.Gwpsi = sigma*Lf*(Y & P);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,107 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamCollection.H"
+#include "dictionaryChecks.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamCollection::beamCollection(const dictionary& dict)
+:
+    PtrList<beam>(),
+    nSides_(dict.getOrDefault<label>("crossSectionPoints", 16)),
+    nCells_(0)
+{
+    dictionaryChecks::checkKeywords
+    (
+        dict,
+        {"beams", "crossSectionPoints", "contact"}
+    );
+
+    if (nSides_ < 3)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'crossSectionPoints' in dictionary " << dict.name()
+            << " must be at least 3, found " << nSides_ << nl
+            << exit(FatalIOError);
+    }
+
+    const dictionary& beamsDict = dict.subDict("beams");
+    const wordList names(beamsDict.toc());
+    if (names.empty())
+    {
+        FatalIOErrorInFunction(beamsDict)
+            << "No beams in dictionary " << beamsDict.name() << nl
+            << exit(FatalIOError);
+    }
+
+    setSize(names.size());
+    forAll(names, bi)
+    {
+        set(bi, new beam(names[bi], beamsDict.subDict(names[bi]), nCells_));
+        nCells_ += operator[](bi).nCells();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::beamCollection::pointStart(const label bi) const
+{
+    label start = 0;
+    for (label i = 0; i < bi; ++i)
+    {
+        start += (operator[](i).nCells() + 1)*nSides_;
+    }
+    return start;
+}
+
+
+Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
+{
+    label nPoints = 0;
+    forAll(*this, bi)
+    {
+        nPoints += (operator[](bi).nCells() + 1)*nSides_;
+    }
+
+    tmp<pointField> tpts(new pointField(nPoints));
+    pointField& pts = tpts.ref();
+
+    vectorField centres;
+    tensorField triads;
+    forAll(*this, bi)
+    {
+        const beam& b = operator[](bi);
+        const scalar R = b.section().radius();
+        b.sections(centres, triads);
+
+        forAll(centres, j)
+        {
+            const vector d2 = triads[j] & vector(0, 1, 0);
+            const vector d3 = triads[j] & vector(0, 0, 1);
+            for (label k = 0; k < nSides_; ++k)
+            {
+                const scalar phi =
+                    constant::mathematical::twoPi*k/nSides_;
+                pts[pointIndex(bi, j, k)] =
+                    centres[j] + R*(::cos(phi)*d2 + ::sin(phi)*d3);
+            }
+        }
+    }
+
+    return tpts;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,118 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beamCollection
+
+Description
+    All beams of a case, read from constant/beamProperties, numbered in the
+    order of the \c beams dictionary, with a global cell numbering (the
+    cells of a beam are contiguous) and the points of the tube surfaces
+    (a polygon of crossSectionPoints points per cross-section).
+
+Usage
+    constant/beamProperties:
+    \table
+        Property           | Description                     | Required | Default
+        beams              | dictionary of beams (see beam)  | yes      |
+        crossSectionPoints | polygon points of a cross-section (>= 3) | no | 16
+    \endtable
+
+    Example:
+    \verbatim
+    beams
+    {
+        cantilever
+        {
+            nCells      20;
+            centreline  { type straightLine; start (0 0 0);
+                          direction (1 0 0); length 10; }
+            crossSection { radius 0.1; }
+            material    { E 1e7; nu 0.3; }
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    beamCollection.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beamCollection_H
+#define beamCollection_H
+
+#include "beam.H"
+#include "PtrList.H"
+#include "pointField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                        Class beamCollection Declaration
+\*---------------------------------------------------------------------------*/
+
+class beamCollection
+:
+    public PtrList<beam>
+{
+    // Private Data
+
+        //- Points per cross-section polygon
+        label nSides_;
+
+        //- Total number of cells
+        label nCells_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the beamProperties dictionary
+        explicit beamCollection(const dictionary& dict);
+
+
+    // Member Functions
+
+        label nCells() const
+        {
+            return nCells_;
+        }
+
+        label nSides() const
+        {
+            return nSides_;
+        }
+
+        //- Index of the first point of beam bi
+        label pointStart(const label bi) const;
+
+        //- Point k of cross-section j of beam bi
+        label pointIndex(const label bi, const label j, const label k) const
+        {
+            return pointStart(bi) + j*nSides_ + (k % nSides_);
+        }
+
+        //- Tube surface points of the current state
+        tmp<pointField> points() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

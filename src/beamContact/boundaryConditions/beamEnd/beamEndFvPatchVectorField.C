@@ -1,0 +1,235 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamEndFvPatchVectorField.H"
+#include "fvMesh.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(beamEndFvPatchVectorField, 0);
+}
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::wordList Foam::beamEndFvPatchVectorField::validTypes
+(
+    const word& fieldName
+)
+{
+    if (fieldName == "Theta")
+    {
+        return wordList({"fixedRotation", "deadMoment", "free"});
+    }
+    return
+        wordList({"fixedDisplacement", "deadForce", "followerForce", "free"});
+}
+
+
+void Foam::beamEndFvPatchVectorField::checkFieldFile
+(
+    const IOobject& io,
+    const fvMesh& mesh
+)
+{
+    const fileName path(io.objectPath());
+    if (!isFile(path))
+    {
+        FatalErrorInFunction
+            << "Cannot find the field file " << path << nl
+            << exit(FatalError);
+    }
+
+    IFstream is(path);
+    const dictionary fieldDict(is);
+    const dictionary& bf = fieldDict.subDict("boundaryField");
+    const wordList valid(validTypes(io.name()));
+    const wordList patchNames(mesh.boundaryMesh().names());
+
+    for (const entry& e : bf)
+    {
+        if (!e.isDict())
+        {
+            continue;
+        }
+        if (!e.keyword().isPattern() && !patchNames.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(bf)
+                << "Patch '" << e.keyword() << "' in boundaryField of "
+                << bf.name() << " does not exist in the mesh" << nl
+                << "Valid patches are " << patchNames << nl
+                << exit(FatalIOError);
+        }
+        const word type(e.dict().get<word>("type"));
+        if (!valid.found(type))
+        {
+            FatalIOErrorInFunction(e.dict())
+                << "Unknown condition '" << type << "' for entry 'type' of"
+                << " patch " << e.keyword() << " in " << e.dict().name() << nl
+                << "Valid types for " << io.name() << " are " << valid << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beamEndFvPatchVectorField::checkInput
+(
+    const dictionary& dict,
+    const role r
+) const
+{
+    const word& fieldName = internalField().name();
+    const bool ok =
+        r == role::any
+     || (r == role::rotation && fieldName == "Theta")
+     || (r == role::translation && fieldName != "Theta");
+
+    if (!ok)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Condition '" << dict.get<word>("type") << "' for entry 'type'"
+            << " of patch " << patch().name() << " is not valid for field "
+            << fieldName << nl
+            << "Valid types for " << fieldName << " are "
+            << validTypes(fieldName) << nl
+            << exit(FatalIOError);
+    }
+
+    wordList valid({"type", "value", "patchType"});
+    if (!entryName_.empty())
+    {
+        valid.append(entryName_);
+        valid.append(entryName_ + "Coeffs");
+    }
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' for patch "
+                << patch().name() << " in " << dict.name() << nl
+                << "Valid keywords are " << valid << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    fvPatchVectorField(p, iF),
+    entryName_(),
+    function_()
+{}
+
+
+Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
+(
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const dictionary& dict,
+    const word& entryName,
+    const role r
+)
+:
+    fvPatchVectorField(p, iF, dict, false),
+    entryName_(entryName),
+    function_()
+{
+    checkInput(dict, r);
+
+    if (!entryName_.empty())
+    {
+        function_ = Function1<vector>::New(entryName_, dict);
+    }
+
+    if (dict.found("value"))
+    {
+        fvPatchVectorField::operator=(vectorField("value", dict, p.size()));
+    }
+    else
+    {
+        fvPatchVectorField::operator=(Zero);
+    }
+}
+
+
+Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
+(
+    const beamEndFvPatchVectorField& ptf,
+    const fvPatch& p,
+    const DimensionedField<vector, volMesh>& iF,
+    const fvPatchFieldMapper& mapper
+)
+:
+    fvPatchVectorField(ptf, p, iF, mapper),
+    entryName_(ptf.entryName_),
+    function_(ptf.function_.clone())
+{}
+
+
+Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
+(
+    const beamEndFvPatchVectorField& ptf
+)
+:
+    fvPatchVectorField(ptf),
+    entryName_(ptf.entryName_),
+    function_(ptf.function_.clone())
+{}
+
+
+Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
+(
+    const beamEndFvPatchVectorField& ptf,
+    const DimensionedField<vector, volMesh>& iF
+)
+:
+    fvPatchVectorField(ptf, iF),
+    entryName_(ptf.entryName_),
+    function_(ptf.function_.clone())
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::beamEndFvPatchVectorField::function(const scalar t) const
+{
+    return function_.valid() ? function_->value(t) : vector(Zero);
+}
+
+
+void Foam::beamEndFvPatchVectorField::write(Ostream& os) const
+{
+    fvPatchVectorField::write(os);
+    if (function_.valid())
+    {
+        function_->writeData(os);
+    }
+    writeEntry("value", os);
+}
+
+
+// ************************************************************************* //

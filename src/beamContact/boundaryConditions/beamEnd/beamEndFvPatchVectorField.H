@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beamEndFvPatchVectorField
+
+Description
+    Abstract base of the end conditions of a beam, given per end patch
+    (\c <beam>_start, \c <beam>_end) in 0/W (translational condition) and
+    0/Theta (rotational condition).
+
+    A condition either prescribes the kinematic value (displacement, or
+    rotation vector of the total rotation) or the load (force, moment) on
+    the end face. Values and loads are Function1s of time. The patch value
+    is the end-face displacement or rotation vector, written for output.
+
+    Translational types (0/W): fixedDisplacement, deadForce, followerForce,
+    free. Rotational types (0/Theta): fixedRotation, deadMoment, free.
+    The lateral \c surface patch takes \c free in both fields.
+
+SourceFiles
+    beamEndFvPatchVectorField.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beamEndFvPatchVectorField_H
+#define beamEndFvPatchVectorField_H
+
+#include "fvPatchFields.H"
+#include "Function1.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                  Class beamEndFvPatchVectorField Declaration
+\*---------------------------------------------------------------------------*/
+
+class beamEndFvPatchVectorField
+:
+    public fvPatchVectorField
+{
+public:
+
+    //- Which field a condition belongs to
+    enum class role { translation, rotation, any };
+
+
+private:
+
+    // Private Data
+
+        //- Name of the Function1 entry (empty: none)
+        word entryName_;
+
+        //- Prescribed value or load as a function of time
+        autoPtr<Function1<vector>> function_;
+
+
+    // Private Member Functions
+
+        //- Check the dictionary keywords and the field of this condition
+        void checkInput(const dictionary& dict, const role r) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("beamEnd");
+
+
+    // Static Member Functions
+
+        //- Valid condition types for the field W (translation) or Theta
+        static wordList validTypes(const word& fieldName);
+
+        //- Check the boundaryField of a field file before it is read:
+        //- every entry names an existing patch and a valid condition type
+        static void checkFieldFile(const IOobject& io, const fvMesh& mesh);
+
+
+    // Constructors
+
+        //- Construct from patch and internal field
+        beamEndFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+        //- Construct from patch, internal field, dictionary, the name of
+        //- the Function1 entry (may be empty) and the role
+        beamEndFvPatchVectorField
+        (
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const dictionary&,
+            const word& entryName,
+            const role r
+        );
+
+        //- Construct by mapping onto a new patch
+        beamEndFvPatchVectorField
+        (
+            const beamEndFvPatchVectorField&,
+            const fvPatch&,
+            const DimensionedField<vector, volMesh>&,
+            const fvPatchFieldMapper&
+        );
+
+        //- Copy construct
+        beamEndFvPatchVectorField(const beamEndFvPatchVectorField&);
+
+        //- Copy construct setting internal field reference
+        beamEndFvPatchVectorField
+        (
+            const beamEndFvPatchVectorField&,
+            const DimensionedField<vector, volMesh>&
+        );
+
+
+    // Member Functions
+
+        //- Does the condition prescribe the kinematic value?
+        virtual bool fixesValue() const = 0;
+
+        //- Is the load a follower load (rotates with the end face)?
+        virtual bool follower() const
+        {
+            return false;
+        }
+
+        //- Prescribed value or load at time t (zero without a function)
+        vector function(const scalar t) const;
+
+        //- Write
+        virtual void write(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "circularArc.H"
+#include "dictionaryChecks.H"
+#include "unitConversion.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamCentrelines
+{
+    defineTypeNameAndDebug(circularArc, 0);
+    addToRunTimeSelectionTable(beamCentreline, circularArc, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
+:
+    beamCentreline(),
+    centre_(dict.get<vector>("centre")),
+    radius_(dictionaryChecks::getPositive(dict, "radius")),
+    n_(dictionaryChecks::getDirection(dict, "normal")),
+    e1_(dictionaryChecks::getDirection(dict, "referenceDirection")),
+    e2_(Zero),
+    phi0_(degToRad(dict.get<scalar>("startAngle"))),
+    sweep_(degToRad(dict.get<scalar>("endAngle")) - phi0_)
+{
+    dictionaryChecks::checkKeywords
+    (
+        dict,
+        {
+            "type", "centre", "radius", "normal", "referenceDirection",
+            "startAngle", "endAngle"
+        }
+    );
+
+    e1_ -= (e1_ & n_)*n_;
+    if (mag(e1_) < 1e-8)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'referenceDirection' must not be parallel to 'normal'"
+            << " in dictionary " << dict.name() << nl << exit(FatalIOError);
+    }
+    e1_ /= mag(e1_);
+    e2_ = n_ ^ e1_;
+
+    if (mag(sweep_) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'startAngle' and 'endAngle' must differ"
+            << " in dictionary " << dict.name() << nl << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vector Foam::beamCentrelines::circularArc::position(const scalar s) const
+{
+    const scalar phi = angle(s);
+    return centre_ + radius_*(::cos(phi)*e1_ + ::sin(phi)*e2_);
+}
+
+
+Foam::tensor Foam::beamCentrelines::circularArc::triad(const scalar s) const
+{
+    const scalar phi = angle(s);
+    const scalar sense = sign(sweep_);
+    const vector t = sense*(-::sin(phi)*e1_ + ::cos(phi)*e2_);
+    const vector d3 = sense*n_;
+    const vector d2 = d3 ^ t;
+    return tensor(t, d2, d3).T();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "straightLine.H"
+#include "dictionaryChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamCentrelines
+{
+    defineTypeNameAndDebug(straightLine, 0);
+    addToRunTimeSelectionTable(beamCentreline, straightLine, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamCentrelines::straightLine::straightLine(const dictionary& dict)
+:
+    beamCentreline(),
+    start_(dict.get<vector>("start")),
+    direction_(dictionaryChecks::getDirection(dict, "direction")),
+    length_(dictionaryChecks::getPositive(dict, "length")),
+    triad_
+    (
+        beamCentreline::triad
+        (
+            direction_,
+            dict.getOrDefault<vector>("orientation", Zero)
+        )
+    )
+{
+    dictionaryChecks::checkKeywords
+    (
+        dict,
+        {"type", "start", "direction", "length", "orientation"}
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "dictionaryChecks.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::dictionaryChecks::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& valid
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in dictionary "
+                << dict.name() << nl
+                << "Valid keywords are " << valid << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::scalar Foam::dictionaryChecks::getPositive
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be positive (> 0), found " << value << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::scalar Foam::dictionaryChecks::getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+)
+{
+    return dict.found(key) ? getPositive(dict, key) : deflt;
+}
+
+
+Foam::label Foam::dictionaryChecks::getPositiveLabel
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const label value = dict.get<label>(key);
+    if (value <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be a positive integer, found " << value << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::vector Foam::dictionaryChecks::getDirection
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const vector v = dict.get<vector>(key);
+    if (mag(v) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be a non-zero vector, found " << v << nl
+            << exit(FatalIOError);
+    }
+    return v/mag(v);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+Namespace
+    Foam::dictionaryChecks
+
+Description
+    Strict dictionary reading: unknown (e.g. misspelt) keywords are errors,
+    and positive quantities are checked, each with a FatalIOError that names
+    the dictionary file, the keyword and the valid choices.
+
+SourceFiles
+    dictionaryChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dictionaryChecks_H
+#define dictionaryChecks_H
+
+#include "dictionary.H"
+#include "wordList.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace dictionaryChecks
+{
+
+//- FatalIOError for any keyword of dict that is not in valid
+void checkKeywords(const dictionary& dict, const wordList& valid);
+
+//- Read a scalar that must be > 0
+scalar getPositive(const dictionary& dict, const word& key);
+
+//- Read an optional scalar that must be > 0
+scalar getPositiveOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt
+);
+
+//- Read a label that must be > 0
+label getPositiveLabel(const dictionary& dict, const word& key);
+
+//- Read a vector that must be non-zero; returned normalised
+vector getDirection(const dictionary& dict, const word& key);
+
+} // End namespace dictionaryChecks
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beamLinearSolver
+
+Description
+    Abstract solver of the linearised beam system J dx = -R, selected at run
+    time by the entry \c linearSolver of the newton dictionary.
+
+Usage
+    \table
+        Property     | Description                       | Required | Default
+        linearSolver | sparseLU                          | no       | sparseLU
+    \endtable
+
+SourceFiles
+    beamLinearSolver.C
+    beamLinearSolverNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beamLinearSolver_H
+#define beamLinearSolver_H
+
+#include "beamSystem.H"
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                       Class beamLinearSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class beamLinearSolver
+{
+public:
+
+    //- Runtime type information
+    TypeName("beamLinearSolver");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            beamLinearSolver,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        beamLinearSolver() = default;
+
+
+    // Selectors
+
+        //- Select by the entry linearSolver of dict (default sparseLU)
+        static autoPtr<beamLinearSolver> New(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~beamLinearSolver() = default;
+
+
+    // Member Functions
+
+        //- Solve J dx = -R for the corrections of all cells;
+        //- false if the matrix is singular
+        virtual bool solve
+        (
+            beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        ) = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "sparseLU.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamLinearSolvers
+{
+    defineTypeNameAndDebug(sparseLU, 0);
+    addToRunTimeSelectionTable(beamLinearSolver, sparseLU, dictionary);
+}
+}
+
+
+struct Foam::beamLinearSolvers::sparseLU::eigenData
+{
+    typedef Eigen::SparseMatrix<double, Eigen::ColMajor, int> matrix;
+
+    matrix A;
+    std::vector<Eigen::Triplet<double, int>> triplets;
+    Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
+    bool analysed = false;
+};
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::sparseLU::sparseLU(const dictionary&)
+:
+    beamLinearSolver(),
+    data_(new eigenData)
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::sparseLU::~sparseLU()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::sparseLU::solve
+(
+    beamSystem& system,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    const label n = 6*system.nCells();
+    eigenData& d = *data_;
+
+    // Blocks to triplets; all 36 entries of a block are kept (also zeros)
+    // so that the sparsity pattern depends only on the block pattern
+    d.triplets.clear();
+    d.triplets.reserve(36*system.blocks().size());
+
+    const UList<labelPair>& pos = system.positions();
+    const UList<beamSystem::block>& blocks = system.blocks();
+
+    forAll(blocks, bi)
+    {
+        const int r0 = 6*pos[bi].first();
+        const int c0 = 6*pos[bi].second();
+        const beamSystem::block& b = blocks[bi];
+        const tensor* t[4] = {&b.nw, &b.npsi, &b.mw, &b.mpsi};
+
+        for (int q = 0; q < 4; ++q)
+        {
+            const int ro = r0 + 3*(q/2);
+            const int co = c0 + 3*(q%2);
+            for (int i = 0; i < 3; ++i)
+            {
+                for (int j = 0; j < 3; ++j)
+                {
+                    d.triplets.emplace_back
+                    (
+                        ro + i, co + j, t[q]->component(3*i + j)
+                    );
+                }
+            }
+        }
+    }
+
+    if (system.patternChanged() || d.A.rows() != n)
+    {
+        d.A.resize(n, n);
+        d.analysed = false;
+    }
+    d.A.setFromTriplets(d.triplets.begin(), d.triplets.end());
+    d.A.makeCompressed();
+
+    if (!d.analysed)
+    {
+        d.lu.analyzePattern(d.A);
+        d.analysed = true;
+        system.clearPatternChanged();
+    }
+    d.lu.factorize(d.A);
+
+    if (d.lu.info() != Eigen::Success)
+    {
+        return false;
+    }
+
+    Eigen::VectorXd rhs(n);
+    const List<vector>& Rn = system.Rn();
+    const List<vector>& Rm = system.Rm();
+    for (label c = 0; c < system.nCells(); ++c)
+    {
+        for (int i = 0; i < 3; ++i)
+        {
+            rhs(6*c + i) = -Rn[c][i];
+            rhs(6*c + 3 + i) = -Rm[c][i];
+        }
+    }
+
+    const Eigen::VectorXd x = d.lu.solve(rhs);
+
+    dw.setSize(system.nCells());
+    dpsi.setSize(system.nCells());
+    for (label c = 0; c < system.nCells(); ++c)
+    {
+        dw[c] = vector(x(6*c), x(6*c + 1), x(6*c + 2));
+        dpsi[c] = vector(x(6*c + 3), x(6*c + 4), x(6*c + 5));
+    }
+
+    return x.allFinite();
+}
+
+
+// ************************************************************************* //

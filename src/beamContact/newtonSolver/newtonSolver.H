@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::newtonSolver
+
+Description
+    Newton-Raphson solution of one pseudo-time (load) step of a beamModel
+    (paper Sect. 5): assemble, solve the coupled system, update w
+    additively and Lambda multiplicatively, until |R| < residualTolerance
+    and |phi| = max(|dw|, |dpsi|) < correctionTolerance (Euclidean norms of
+    the residual before and of the correction of an iteration). Logs each
+    iteration as "Newton iteration i: |R| = .., |dw| = .., |dpsi| = ..".
+
+Usage
+    Sub-dictionary \c newton of system/fvSolution:
+    \table
+        Property            | Description                   | Required | Default
+        maxIterations       | iterations per step (> 0)     | no       | 25
+        residualTolerance   | tolerance on |R| (N, N m)     | yes      |
+        correctionTolerance | tolerance on |phi| (m, rad)    | yes      |
+        linearSolver        | beamLinearSolver type         | no       | sparseLU
+    \endtable
+
+    Example:
+    \verbatim
+    newton
+    {
+        maxIterations        25;
+        residualTolerance    1e-6;
+        correctionTolerance  1e-8;
+        linearSolver         sparseLU;
+    }
+    \endverbatim
+
+SourceFiles
+    newtonSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef newtonSolver_H
+#define newtonSolver_H
+
+#include "beamModel.H"
+#include "beamLinearSolver.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                         Class newtonSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class newtonSolver
+{
+    // Private Data
+
+        label maxIterations_;
+        scalar residualTolerance_;
+        scalar correctionTolerance_;
+
+        //- Linear solver of the coupled system
+        autoPtr<beamLinearSolver> linearSolver_;
+
+        //- Corrections
+        List<vector> dw_;
+        List<vector> dpsi_;
+
+        //- Statistics of the last solve
+        label iterations_;
+        scalar residual_;
+        scalar correction_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the newton dictionary
+        explicit newtonSolver(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Solve the step at time t; true if converged
+        bool solve(beamModel& model, const scalar t);
+
+        label maxIterations() const
+        {
+            return maxIterations_;
+        }
+
+        //- Iterations, last |R| and last |phi| of the last solve
+        label iterations() const
+        {
+            return iterations_;
+        }
+
+        scalar residual() const
+        {
+            return residual_;
+        }
+
+        scalar correction() const
+        {
+            return correction_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM.
+
+    beamContact is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
+
+Namespace
+    Foam::rotation
+
+Description
+    Finite rotations on SO(3): the spin (hat) map, the exponential map
+    (Rodrigues), its inverse (principal logarithm, robust up to and at pi),
+    the left Jacobian of the exponential map and its inverse.
+
+    Conventions: spatial increments, Lambda <- exp(spin(dpsi)) & Lambda.
+    leftJacobian(v) satisfies exp(spin(v + dv)) = exp(spin(J(v) & dv)) & exp(v)
+    to first order in dv.
+
+SourceFiles
+    rotationTools.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rotationTools_H
+#define rotationTools_H
+
+#include "tensor.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace rotation
+{
+
+//- Skew tensor of v: spin(v) & h == (v ^ h) for all h
+inline tensor spin(const vector& v)
+{
+    return tensor
+    (
+        0,   -v.z(),  v.y(),
+        v.z(),  0,   -v.x(),
+       -v.y(),  v.x(),  0
+    );
+}
+
+//- Axial vector of the skew part of T: axial(spin(v)) == v
+inline vector axial(const tensor& T)
+{
+    return 0.5*vector(T.zy() - T.yz(), T.xz() - T.zx(), T.yx() - T.xy());
+}
+
+//- Rotation tensor exp(spin(v)) (Rodrigues formula)
+tensor exp(const vector& v);
+
+//- Principal rotation vector of R: exp(log(R)) == R, |log(R)| <= pi
+vector log(const tensor& R);
+
+//- Left Jacobian of the exponential map
+tensor leftJacobian(const vector& v);
+
+//- Inverse of the left Jacobian of the exponential map
+tensor leftJacobianInverse(const vector& v);
+
+//- Closest rotation tensor to R (removes round-off drift)
+tensor orthonormalise(const tensor& R);
+
+} // End namespace rotation
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Application
+    testBeamTangent
+
+Description
+    Test: the assembled Newton tangent equals a central finite-difference
+    Jacobian of the assembled residual at a random strongly deformed state
+    of the case's beams. Prints the relative difference
+    max|J - J_fd| / max|J| and exits non-zero when it exceeds -tolerance
+    (default 1e-6).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "beamModel.H"
+#include "Random.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addOption("tolerance", "scalar", "pass threshold (1e-6)");
+    argList::addOption("time", "scalar", "load time (endTime)");
+    argList::addOption("displacement", "scalar", "random displacement scale");
+    argList::addOption("rotation", "scalar", "random rotation scale (rad)");
+    argList::addBoolOption("debug", "print the largest differences");
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    const bool debug = args.found("debug");
+    const scalar tol = args.getOrDefault<scalar>("tolerance", 1e-6);
+    const scalar t = args.getOrDefault<scalar>("time", runTime.endTime().value());
+    const scalar wScale = args.getOrDefault<scalar>("displacement", 0.1);
+    const scalar psiScale = args.getOrDefault<scalar>("rotation", 0.5);
+
+    beamModel model(mesh);
+    const label nCells = model.beams().nCells();
+    const label n = 6*nCells;
+
+    // Random deformed state
+    Random rnd(1234);
+    List<vector> dw(nCells), dpsi(nCells);
+    forAll(dw, i)
+    {
+        dw[i] = wScale*(2*rnd.sample01<vector>() - vector::one);
+        dpsi[i] = psiScale*(2*rnd.sample01<vector>() - vector::one);
+    }
+    model.correct(dw, dpsi);
+
+    // Assembled Jacobian (dense copy)
+    const beamSystem& sys = model.assemble(t, true);
+    scalarSquareMatrix J(n, Zero);
+    forAll(sys.blocks(), bi)
+    {
+        const labelPair& p = sys.positions()[bi];
+        const beamSystem::block& b = sys.blocks()[bi];
+        const tensor* q[4] = {&b.nw, &b.npsi, &b.mw, &b.mpsi};
+        for (label k = 0; k < 4; ++k)
+        {
+            for (label i = 0; i < 3; ++i)
+            {
+                for (label j = 0; j < 3; ++j)
+                {
+                    J(6*p.first() + 3*(k/2) + i, 6*p.second() + 3*(k%2) + j)
+                        += q[k]->component(3*i + j);
+                }
+            }
+        }
+    }
+
+    // Central differences in the increments (dw, dpsi)
+    auto residual = [&](scalarField& R)
+    {
+        const beamSystem& s = model.assemble(t, false);
+        for (label c = 0; c < nCells; ++c)
+        {
+            for (label i = 0; i < 3; ++i)
+            {
+                R[6*c + i] = s.Rn()[c][i];
+                R[6*c + 3 + i] = s.Rm()[c][i];
+            }
+        }
+    };
+
+    scalarField Rp(n), Rm(n);
+    scalar maxJ = 0, maxDiff = 0;
+    for (label col = 0; col < n; ++col)
+    {
+        const label c = col/6;
+        const label k = col%6;
+        const scalar h = (k < 3) ? 1e-6*wScale : 1e-6;
+
+        for (const scalar sgn : {1.0, -1.0})
+        {
+            dw = Zero;
+            dpsi = Zero;
+            if (k < 3) dw[c][k] = sgn*h; else dpsi[c][k - 3] = sgn*h;
+            model.correct(dw, dpsi);
+            residual(sgn > 0 ? Rp : Rm);
+            if (k < 3) dw[c][k] = -sgn*h; else dpsi[c][k - 3] = -sgn*h;
+            model.correct(dw, dpsi);
+        }
+        for (label row = 0; row < n; ++row)
+        {
+            const scalar fd = (Rp[row] - Rm[row])/(2*h);
+            maxJ = max(maxJ, mag(J(row, col)));
+            if (mag(J(row, col) - fd) > maxDiff)
+            {
+                maxDiff = mag(J(row, col) - fd);
+                if (debug) Info<< row << ' ' << col << ' ' << J(row, col) << ' ' << fd << nl;
+            }
+        }
+    }
+
+    const scalar rel = maxDiff/maxJ;
+    Info<< "max|J| = " << maxJ << ", max|J - J_fd| = " << maxDiff
+        << ", relative difference = " << rel << nl;
+
+    if (!(rel < tol))
+    {
+        Info<< "FAILED: relative difference above " << tol << nl;
+        return 1;
+    }
+    Info<< "PASSED (tolerance " << tol << ")" << nl;
+    return 0;
+}
+
+
+// ************************************************************************* //
