@@ -62,15 +62,19 @@ int main(int argc, char *argv[])
 
         if (!newton.solve(beams, runTime.value()))
         {
+            const word failedTime(runTime.timeName());
             beams.restoreState();
             runTime.setTime(lastTime, lastIndex);
-            beams.updateFields();
-            runTime.writeNow();
-            beams.writePoints();
+            if (lastIndex > runTime.startTimeIndex())
+            {
+                beams.updateFields();
+                runTime.writeNow();
+                beams.writePoints();
+            }
 
             FatalErrorInFunction
-                << "Newton did not converge at time " << runTime.timeName()
-                << " + deltaT within " << newton.maxIterations()
+                << "Newton did not converge at time " << failedTime
+                << " within " << newton.maxIterations()
                 << " iterations (last |R| = " << newton.residual()
                 << ", |phi| = " << newton.correction() << ")." << nl
                 << "Wrote the last converged state, time "

@@ -152,7 +152,19 @@ Foam::beam::beam
 :
     name_(name),
     start_(start),
-    nCells_(dictionaryChecks::getPositiveLabel(dict, "nCells")),
+    nCells_
+    (
+        dictionaryChecks::getPositiveLabel
+        (
+            dictionaryChecks::checkKeywords
+            (
+                dict,
+                {"nCells", "centreline", "crossSection", "material",
+                 "lineLoad", "lineLoadCoeffs"}
+            ),
+            "nCells"
+        )
+    ),
     centreline_(beamCentreline::New(dict.subDict("centreline"))),
     section_(dict.subDict("crossSection"), dict.subDict("material")),
     lineLoad_(),
@@ -167,13 +179,6 @@ Foam::beam::beam
     endW_(),
     endTheta_()
 {
-    dictionaryChecks::checkKeywords
-    (
-        dict,
-        {"nCells", "centreline", "crossSection", "material", "lineLoad",
-         "lineLoadCoeffs"}
-    );
-
     for (label e = 0; e < 2; ++e)
     {
         endW_[e] = nullptr;

@@ -19,15 +19,16 @@ License
 Foam::beamCollection::beamCollection(const dictionary& dict)
 :
     PtrList<beam>(),
-    nSides_(dict.getOrDefault<label>("crossSectionPoints", 16)),
+    nSides_
+    (
+        dictionaryChecks::checkKeywords
+        (
+            dict,
+            {"beams", "crossSectionPoints"}
+        ).getOrDefault<label>("crossSectionPoints", 16)
+    ),
     nCells_(0)
 {
-    dictionaryChecks::checkKeywords
-    (
-        dict,
-        {"beams", "crossSectionPoints", "contact"}
-    );
-
     if (nSides_ < 3)
     {
         FatalIOErrorInFunction(dict)

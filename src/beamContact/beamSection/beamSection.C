@@ -48,18 +48,24 @@ Foam::beamSection::beamSection
     const dictionary& materialDict
 )
 :
-    radius_(dictionaryChecks::getPositive(sectionDict, "radius")),
+    radius_
+    (
+        dictionaryChecks::getPositive
+        (
+            dictionaryChecks::checkKeywords
+            (
+                sectionDict,
+                {
+                    "radius", "A", "I2", "I3", "J", "scaleA", "scaleI2",
+                    "scaleI3", "scaleJ", "shearCoefficient"
+                }
+            ),
+            "radius"
+        )
+    ),
     CN_(Zero),
     CM_(Zero)
 {
-    dictionaryChecks::checkKeywords
-    (
-        sectionDict,
-        {
-            "radius", "A", "I2", "I3", "J", "scaleA", "scaleI2", "scaleI3",
-            "scaleJ", "shearCoefficient"
-        }
-    );
     dictionaryChecks::checkKeywords(materialDict, {"E", "nu", "G"});
 
     const scalar R2 = radius_*radius_;

@@ -16,7 +16,7 @@ License
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::dictionaryChecks::checkKeywords
+const Foam::dictionary& Foam::dictionaryChecks::checkKeywords
 (
     const dictionary& dict,
     const wordList& valid
@@ -33,6 +33,7 @@ void Foam::dictionaryChecks::checkKeywords
                 << exit(FatalIOError);
         }
     }
+    return dict;
 }
 
 

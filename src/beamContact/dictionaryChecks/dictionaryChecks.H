@@ -36,8 +36,13 @@ namespace Foam
 namespace dictionaryChecks
 {
 
-//- FatalIOError for any keyword of dict that is not in valid
-void checkKeywords(const dictionary& dict, const wordList& valid);
+//- FatalIOError for any keyword of dict that is not in valid;
+//- returns dict, so that it can be checked before anything is read
+const dictionary& checkKeywords
+(
+    const dictionary& dict,
+    const wordList& valid
+);
 
 //- Read a scalar that must be > 0
 scalar getPositive(const dictionary& dict, const word& key);

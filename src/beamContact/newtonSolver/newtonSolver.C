@@ -33,7 +33,17 @@ namespace
 
 Foam::newtonSolver::newtonSolver(const dictionary& dict)
 :
-    maxIterations_(dict.getOrDefault<label>("maxIterations", 25)),
+    maxIterations_
+    (
+        dictionaryChecks::checkKeywords
+        (
+            dict,
+            {
+                "maxIterations", "residualTolerance", "correctionTolerance",
+                "linearSolver"
+            }
+        ).getOrDefault<label>("maxIterations", 25)
+    ),
     residualTolerance_
     (
         dictionaryChecks::getPositive(dict, "residualTolerance")
@@ -49,14 +59,6 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     residual_(0),
     correction_(0)
 {
-    dictionaryChecks::checkKeywords
-    (
-        dict,
-        {
-            "maxIterations", "residualTolerance", "correctionTolerance",
-            "linearSolver"
-        }
-    );
     if (maxIterations_ <= 0)
     {
         FatalIOErrorInFunction(dict)

@@ -32,7 +32,17 @@ namespace beamCentrelines
 Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
 :
     beamCentreline(),
-    centre_(dict.get<vector>("centre")),
+    centre_
+    (
+        dictionaryChecks::checkKeywords
+        (
+            dict,
+            {
+                "type", "centre", "radius", "normal", "referenceDirection",
+                "startAngle", "endAngle"
+            }
+        ).get<vector>("centre")
+    ),
     radius_(dictionaryChecks::getPositive(dict, "radius")),
     n_(dictionaryChecks::getDirection(dict, "normal")),
     e1_(dictionaryChecks::getDirection(dict, "referenceDirection")),
@@ -40,15 +50,6 @@ Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
     phi0_(degToRad(dict.get<scalar>("startAngle"))),
     sweep_(degToRad(dict.get<scalar>("endAngle")) - phi0_)
 {
-    dictionaryChecks::checkKeywords
-    (
-        dict,
-        {
-            "type", "centre", "radius", "normal", "referenceDirection",
-            "startAngle", "endAngle"
-        }
-    );
-
     e1_ -= (e1_ & n_)*n_;
     if (mag(e1_) < 1e-8)
     {

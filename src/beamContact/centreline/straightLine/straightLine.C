@@ -31,7 +31,14 @@ namespace beamCentrelines
 Foam::beamCentrelines::straightLine::straightLine(const dictionary& dict)
 :
     beamCentreline(),
-    start_(dict.get<vector>("start")),
+    start_
+    (
+        dictionaryChecks::checkKeywords
+        (
+            dict,
+            {"type", "start", "direction", "length", "orientation"}
+        ).get<vector>("start")
+    ),
     direction_(dictionaryChecks::getDirection(dict, "direction")),
     length_(dictionaryChecks::getPositive(dict, "length")),
     triad_
@@ -42,13 +49,7 @@ Foam::beamCentrelines::straightLine::straightLine(const dictionary& dict)
             dict.getOrDefault<vector>("orientation", Zero)
         )
     )
-{
-    dictionaryChecks::checkKeywords
-    (
-        dict,
-        {"type", "start", "direction", "length", "orientation"}
-    );
-}
+{}
 
 
 // ************************************************************************* //

@@ -1,0 +1,121 @@
+"""Helpers for the regression tests: copy a tutorial case, change entries,
+run beamMesh and beamContactFoam, read postProcessing/0/beamEnds.dat and
+newton.dat. Standard library only."""
+
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+RUN = os.path.join(TOP, "tests", "run")
+REFERENCE = os.path.abspath(os.path.join(TOP, "..", "shared", "reference"))
+if "BEAMCONTACT_REFERENCE" in os.environ:
+    REFERENCE = os.environ["BEAMCONTACT_REFERENCE"]
+
+
+def reference(name):
+    """Rows of a reference CSV (comment lines starting with # skipped)."""
+    path = os.path.join(TOP, "tests", "reference", name)
+    if not os.path.exists(path):
+        path = os.path.join(REFERENCE, name)
+    with open(path) as f:
+        rows = [r for r in csv.reader(l for l in f if not l.startswith("#"))]
+    header, data = rows[0], rows[1:]
+    return header, [[float(x) if x else None for x in r] for r in data]
+
+
+def set_entry(path, key, value):
+    """Replace the value of the first 'key value;' entry in a dictionary."""
+    with open(path) as f:
+        text = f.read()
+    new, n = re.subn(r"(\n\s*%s\s+)[^;]*;" % re.escape(key),
+                     r"\g<1>%s;" % value, text, count=1)
+    if n != 1:
+        raise KeyError("%s not found in %s" % (key, path))
+    with open(path, "w") as f:
+        f.write(new)
+
+
+def prepare(tutorial, name, entries=()):
+    """Copy tutorials/<tutorial> to tests/run/<name>; entries are
+    (file, key, value) replacements."""
+    src = os.path.join(TOP, "tutorials", tutorial)
+    dst = os.path.join(RUN, name)
+    shutil.rmtree(dst, ignore_errors=True)
+    os.makedirs(dst)
+    for d in ("0", "constant", "system"):
+        shutil.copytree(os.path.join(src, d), os.path.join(dst, d),
+                        ignore=shutil.ignore_patterns("polyMesh"))
+    for f, key, value in entries:
+        set_entry(os.path.join(dst, f), key, value)
+    return dst
+
+
+def run(case, apps=("beamMesh", "beamContactFoam")):
+    for app in apps:
+        with open(os.path.join(case, "log." + app), "w") as log:
+            rc = subprocess.call([app, "-case", case], stdout=log,
+                                 stderr=subprocess.STDOUT)
+        if rc != 0:
+            raise RuntimeError("%s failed in %s (exit %d)" % (app, case, rc))
+
+
+def table(case, name):
+    """Columns of postProcessing/0/<name>: dict name -> list of floats."""
+    path = os.path.join(case, "postProcessing", "0", name)
+    header, rows = None, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                header = line[1:].split()
+            elif line.strip():
+                rows.append([float(x) for x in line.split()])
+    return {h: [r[i] for r in rows] for i, h in enumerate(header)}
+
+
+def ends(case):
+    return table(case, "beamEnds.dat")
+
+
+def newton(case):
+    return table(case, "newton.dat")
+
+
+def interp(x, xs, ys):
+    """Linear interpolation of ys(xs) at x (xs increasing)."""
+    for i in range(1, len(xs)):
+        if xs[i] >= x:
+            t = (x - xs[i - 1])/(xs[i] - xs[i - 1])
+            return ys[i - 1] + t*(ys[i] - ys[i - 1])
+    raise ValueError("%g outside the range of the data" % x)
+
+
+def curve_distance(p, curve):
+    """Distance of point p to the polyline through the points of curve."""
+    best = float("inf")
+    for (x0, y0), (x1, y1) in zip(curve[:-1], curve[1:]):
+        dx, dy = x1 - x0, y1 - y0
+        L2 = dx*dx + dy*dy
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - x0)*dx
+                                                 + (p[1] - y0)*dy)/L2))
+        best = min(best, ((x0 + t*dx - p[0])**2 + (y0 + t*dy - p[1])**2)**0.5)
+    return best
+
+
+class Check:
+    """Collects assertions; prints each with its numbers; exit code."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failed = 0
+
+    def __call__(self, ok, message):
+        print("%s  %s" % ("ok  " if ok else "FAIL", message))
+        if not ok:
+            self.failed += 1
+
+    def done(self):
+        sys.exit(1 if self.failed else 0)

@@ -1,0 +1,28 @@
+#!/bin/bash
+# Consistent tangent: the assembled Jacobian equals a central finite-
+# difference Jacobian of the assembled residual (relative difference
+# < 1e-6) at a random strongly deformed state (displacements up to 0.1 L/10,
+# rotations up to 0.5 rad per cell on top of the loaded state) of the
+# curved 45-degree bend with its tip load, and of the roll-up cantilever
+# with its end moment (dead-moment end reconstruction).
+cd "$(dirname "$0")/../.." || exit 1
+source bin/tutorialFunctions
+status=0
+for c in arcCantilever rollUp
+do
+    dir=tests/run/tangent_$c
+    rm -rf "$dir" && mkdir -p "$dir"
+    cp -r tutorials/beams/$c/{0,constant,system} "$dir"
+    rm -rf "$dir/constant/polyMesh"
+    (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL beamMesh $c"; status=1; continue; }
+    scale=1
+    [ $c = rollUp ] && scale=0.1
+    if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation 0.5 2>&1)
+    then
+        echo "ok    $c: $(echo "$out" | grep 'relative difference')"
+    else
+        echo "FAIL  $c: $(echo "$out" | tail -3)"
+        status=1
+    fi
+done
+exit $status
