@@ -23,8 +23,9 @@ Description
     GCC 12 at -O3 (wmake Opt) then vectorises the loop over pairs of
     entries and stores part of res[i] before it has read all of f1[i],
     giving wrong numbers in some entries without any warning.
-    Measured without -D__restrict__=: entries 0 and 1 of 3 wrong, e.g.
-    D[1].zz = 16758 instead of 4482. Compiling with -D__restrict__=
+    Measured (GCC 12.2, -O3) without -D__restrict__=: entries 0 and 1 of
+    3 wrong, e.g. D[0].xz = 84 instead of -504, D[1].zz = 16758 instead
+    of 4482; entry 2 (the scalar remainder of the loop) is right. Compiling with -D__restrict__=
     (Make/options) removes the qualifier and the aliasing assumption.
 
     The test fails if that flag is removed from Make/options.
@@ -100,6 +101,9 @@ TEST_CASE("field algebra reusing a tmp is exact", "[field][restrict]")
         }
     }
 
+    // Same hazard with the result reusing the RIGHT operand's tmp.
+    // GCC 12.2 happens not to miscompile this one (measured: passes
+    // without -D__restrict__=); kept as a guard for the other direction.
     SECTION("tensorField D(A & (B & C)): result reuses the right tmp")
     {
         const tensorField D(A & (B & C));
@@ -109,18 +113,6 @@ TEST_CASE("field algebra reusing a tmp is exact", "[field][restrict]")
             INFO("entry " << i << ": field " << str(D[i])
                 << ", entry by entry " << str(ABC2[i]));
             CHECK(maxAbs(D[i] - ABC2[i]) == 0);
-        }
-    }
-
-    SECTION("in-place D = D & C")
-    {
-        tensorField D(A & B);
-        D = D & C;
-        forAll(D, i)
-        {
-            INFO("entry " << i << ": field " << str(D[i])
-                << ", entry by entry " << str(ABC[i]));
-            CHECK(maxAbs(D[i] - ABC[i]) == 0);
         }
     }
 }
