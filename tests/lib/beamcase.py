@@ -3,6 +3,7 @@ run beamMesh and beamContactFoam, read postProcessing/0/beamEnds.dat and
 newton.dat. Standard library only."""
 
 import csv
+import math
 import os
 import re
 import shutil
@@ -91,6 +92,12 @@ def interp(x, xs, ys):
             t = (x - xs[i - 1])/(xs[i] - xs[i - 1])
             return ys[i - 1] + t*(ys[i] - ys[i - 1])
     raise ValueError("%g outside the range of the data" % x)
+
+
+def orders(errors, ratio=2):
+    """Observed orders of convergence of errors on meshes refined by ratio."""
+    return [math.log(errors[i]/errors[i + 1])/math.log(ratio)
+            for i in range(len(errors) - 1)]
 
 
 def curve_distance(p, curve):

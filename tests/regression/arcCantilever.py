@@ -28,7 +28,7 @@ def tip(nCells):
 fine = tip(640)
 tips = {n: tip(n) for n in (10, 20, 40, 80)}
 errs = [math.dist(tips[n], fine) for n in (10, 20, 40, 80)]
-orders = [math.log(errs[i]/errs[i + 1])/math.log(2) for i in range(3)]
+orders = bc.orders(errs)
 check(min(orders) >= 1.9, "tip errors %s (10..80 cells vs 640), orders %s"
       " (>= 1.9)" % (["%.3e" % x for x in errs], ["%.3f" % o for o in orders]))
 lit = (-23.5, -13.4, 53.4)

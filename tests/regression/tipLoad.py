@@ -46,7 +46,7 @@ errs = []
 for n in (10, 20, 40, 80):
     t = tip(n)
     errs.append(math.hypot(t[0] - fine[0], t[1] - fine[1]))
-orders = [math.log(errs[i]/errs[i + 1])/math.log(2) for i in range(3)]
+orders = bc.orders(errs)
 check(min(orders) >= 1.9, "lambda = 2: tip errors %s (10..80 cells vs 640),"
       " orders %s (>= 1.9)" % (["%.3e" % x for x in errs],
                                ["%.3f" % o for o in orders]))

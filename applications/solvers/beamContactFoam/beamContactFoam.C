@@ -47,9 +47,6 @@ int main(int argc, char *argv[])
     beamModel beams(mesh);
     newtonSolver newton(mesh.solutionDict().subDict("newton"));
 
-    OFstream* newtonLog = nullptr;
-    autoPtr<OFstream> newtonLogPtr;
-
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.run())
@@ -86,23 +83,7 @@ int main(int argc, char *argv[])
         beams.updateFields();
         beams.writeEnds();
 
-        if (!newtonLog)
-        {
-            newtonLogPtr.reset
-            (
-                new OFstream
-                (
-                    runTime.globalPath()/"postProcessing"
-                   /runTime.timeName(runTime.startTime().value())
-                   /"newton.dat"
-                )
-            );
-            newtonLog = newtonLogPtr.get();
-            *newtonLog << "# time iterations residual correction" << nl;
-        }
-        *newtonLog
-            << runTime.value() << ' ' << newton.iterations() << ' '
-            << newton.residual() << ' ' << newton.correction() << endl;
+        newton.writeLog(runTime);
 
         Info<< "    converged in " << newton.iterations() << " iterations"
             << nl;

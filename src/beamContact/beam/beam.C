@@ -141,6 +141,37 @@ void Foam::beam::addFace
 }
 
 
+void Foam::beam::evaluateFaces(beamSystem* system, const bool jac)
+{
+    const vector& CN = section_.CN();
+    const vector& CM = section_.CM();
+
+    forAll(faces_, fi)
+    {
+        const bool first = (fi == 0);
+        const bool last = (fi == nCells_);
+
+        const vector rL = first ? end_[0].r : r0_[fi - 1] + w_[fi - 1];
+        const vector rR = last ? end_[1].r : r0_[fi] + w_[fi];
+
+        faces_[fi].evaluate
+        (
+            rL,
+            first ? end_[0].Lambda : Lambda_[fi - 1],
+            rR,
+            last ? end_[1].Lambda : Lambda_[fi],
+            (first || last) ? 0.5*dL_ : dL_,
+            first ? 0 : (last ? 1 : 0.5),
+            Gamma0_[fi], K0_[fi], CN, CM, jac
+        );
+        if (system)
+        {
+            addFace(fi, *system, jac);
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beam::beam
@@ -193,21 +224,7 @@ Foam::beam::beam
     setReference();
 
     // Faces of the reference state (for the sections before any solve)
-    forAll(faces_, fi)
-    {
-        const bool first = (fi == 0);
-        const bool last = (fi == nCells_);
-        faces_[fi].evaluate
-        (
-            first ? r0End_[0] : r0_[fi - 1],
-            first ? Lambda0End_[0] : Lambda0_[fi - 1],
-            last ? r0End_[1] : r0_[fi],
-            last ? Lambda0End_[1] : Lambda0_[fi],
-            (first || last) ? 0.5*dL_ : dL_,
-            first ? 0 : (last ? 1 : 0.5),
-            Gamma0_[fi], K0_[fi], section_.CN(), section_.CM(), false
-        );
-    }
+    evaluateFaces(nullptr, false);
 }
 
 
@@ -247,29 +264,7 @@ void Foam::beam::assemble
     updateEnd(0, t);
     updateEnd(1, t);
 
-    const vector& CN = section_.CN();
-    const vector& CM = section_.CM();
-
-    forAll(faces_, fi)
-    {
-        const bool first = (fi == 0);
-        const bool last = (fi == nCells_);
-
-        const vector rL = first ? end_[0].r : r0_[fi - 1] + w_[fi - 1];
-        const vector rR = last ? end_[1].r : r0_[fi] + w_[fi];
-
-        faces_[fi].evaluate
-        (
-            rL,
-            first ? end_[0].Lambda : Lambda_[fi - 1],
-            rR,
-            last ? end_[1].Lambda : Lambda_[fi],
-            (first || last) ? 0.5*dL_ : dL_,
-            first ? 0 : (last ? 1 : 0.5),
-            Gamma0_[fi], K0_[fi], CN, CM, jac
-        );
-        addFace(fi, system, jac);
-    }
+    evaluateFaces(&system, jac);
 
     if (lineLoad_.valid())
     {

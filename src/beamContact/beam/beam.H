@@ -149,6 +149,10 @@ private:
         //- Update the end node of end e (0, 1) at time t
         void updateEnd(const label e, const scalar t);
 
+        //- Evaluate all faces of the current state and, given a system,
+        //- add their contributions to it
+        void evaluateFaces(beamSystem* system, const bool jac);
+
         //- Add the contributions of face fi to the residual/Jacobian
         void addFace(const label fi, beamSystem& system, const bool jac) const;
 

@@ -138,7 +138,6 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         );
 
         // Initial (or restart) state from the cell values
-        const labelRange cells(b.start(), b.nCells());
         b.setState
         (
             vectorField(SubList<vector>(W_.primitiveField(), b.nCells(),

@@ -12,6 +12,7 @@ License
 
 #include "newtonSolver.H"
 #include "dictionaryChecks.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -55,6 +56,7 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     linearSolver_(beamLinearSolver::New(dict)),
     dw_(),
     dpsi_(),
+    log_(),
     iterations_(0),
     residual_(0),
     correction_(0)
@@ -103,6 +105,25 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
     }
     iterations_ = maxIterations_;
     return false;
+}
+
+
+void Foam::newtonSolver::writeLog(const Time& runTime)
+{
+    if (!log_.valid())
+    {
+        const fileName dir
+        (
+            runTime.globalPath()/"postProcessing"
+           /runTime.timeName(runTime.startTime().value())
+        );
+        mkDir(dir);
+        log_.reset(new OFstream(dir/"newton.dat"));
+        log_() << "# time iterations residual correction" << nl;
+    }
+    log_()
+        << runTime.value() << ' ' << iterations_ << ' '
+        << residual_ << ' ' << correction_ << endl;
 }
 
 

@@ -50,6 +50,8 @@ SourceFiles
 
 #include "beamModel.H"
 #include "beamLinearSolver.H"
+#include "OFstream.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,6 +76,9 @@ class newtonSolver
         List<vector> dw_;
         List<vector> dpsi_;
 
+        //- Per-step log file (opened at the first writeLog)
+        autoPtr<OFstream> log_;
+
         //- Statistics of the last solve
         label iterations_;
         scalar residual_;
@@ -92,6 +97,10 @@ public:
 
         //- Solve the step at time t; true if converged
         bool solve(beamModel& model, const scalar t);
+
+        //- Append iterations, |R| and |phi| of the last solve to
+        //- postProcessing/<startTime>/newton.dat
+        void writeLog(const Time& runTime);
 
         label maxIterations() const
         {
