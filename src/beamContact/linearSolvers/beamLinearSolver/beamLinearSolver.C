@@ -28,7 +28,7 @@ Foam::autoPtr<Foam::beamLinearSolver> Foam::beamLinearSolver::New
     const dictionary& dict
 )
 {
-    const word solverType(dict.getOrDefault<word>("linearSolver", "sparseLU"));
+    const word solverType(dict.getOrDefault<word>("linearSolver", "blockLU"));
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(solverType);
 

@@ -18,7 +18,7 @@ Description
 Usage
     \table
         Property     | Description                       | Required | Default
-        linearSolver | sparseLU                          | no       | sparseLU
+        linearSolver | blockLU or sparseLU               | no       | blockLU
     \endtable
 
 SourceFiles
@@ -70,7 +70,7 @@ public:
 
     // Selectors
 
-        //- Select by the entry linearSolver of dict (default sparseLU)
+        //- Select by the entry linearSolver of dict (default blockLU)
         static autoPtr<beamLinearSolver> New(const dictionary& dict);
 
 

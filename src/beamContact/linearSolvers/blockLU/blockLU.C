@@ -1,0 +1,465 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "blockLU.H"
+#include "bandCompression.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include <queue>
+#include <vector>
+#include <functional>
+#include <algorithm>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamLinearSolvers
+{
+    defineTypeNameAndDebug(blockLU, 0);
+    addToRunTimeSelectionTable(beamLinearSolver, blockLU, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    using Foam::scalar;
+
+    //- C = A B for row-major 6x6 blocks
+    inline void multiply(const scalar* A, const scalar* B, scalar* C)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                scalar s = 0;
+                for (int k = 0; k < 6; ++k)
+                {
+                    s += A[6*i + k]*B[6*k + j];
+                }
+                C[6*i + j] = s;
+            }
+        }
+    }
+
+    //- C -= A B
+    inline void subtractProduct(const scalar* A, const scalar* B, scalar* C)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int k = 0; k < 6; ++k)
+            {
+                const scalar a = A[6*i + k];
+                for (int j = 0; j < 6; ++j)
+                {
+                    C[6*i + j] -= a*B[6*k + j];
+                }
+            }
+        }
+    }
+
+    //- y -= A x
+    inline void subtractProductVector
+    (
+        const scalar* A,
+        const scalar* x,
+        scalar* y
+    )
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            scalar s = 0;
+            for (int k = 0; k < 6; ++k)
+            {
+                s += A[6*i + k]*x[k];
+            }
+            y[i] -= s;
+        }
+    }
+
+    //- Inverse of a 6x6 block by Gauss-Jordan elimination with partial
+    //- pivoting; false if a pivot is zero relative to the largest entry
+    bool invert(const scalar* A, scalar* Ainv)
+    {
+        scalar a[6][12];
+        scalar largest = 0;
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                a[i][j] = A[6*i + j];
+                a[i][6 + j] = (i == j ? 1 : 0);
+                largest = Foam::max(largest, Foam::mag(a[i][j]));
+            }
+        }
+        if (!(largest > 0) || !std::isfinite(largest))
+        {
+            return false;
+        }
+
+        for (int c = 0; c < 6; ++c)
+        {
+            int p = c;
+            for (int r = c + 1; r < 6; ++r)
+            {
+                if (Foam::mag(a[r][c]) > Foam::mag(a[p][c]))
+                {
+                    p = r;
+                }
+            }
+            if (Foam::mag(a[p][c]) <= 1e-14*largest)
+            {
+                return false;
+            }
+            if (p != c)
+            {
+                for (int j = 0; j < 12; ++j)
+                {
+                    std::swap(a[p][j], a[c][j]);
+                }
+            }
+            const scalar d = 1/a[c][c];
+            for (int j = 0; j < 12; ++j)
+            {
+                a[c][j] *= d;
+            }
+            for (int r = 0; r < 6; ++r)
+            {
+                const scalar f = a[r][c];
+                if (r != c && f != 0)
+                {
+                    for (int j = 0; j < 12; ++j)
+                    {
+                        a[r][j] -= f*a[c][j];
+                    }
+                }
+            }
+        }
+
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                Ainv[6*i + j] = a[i][6 + j];
+            }
+        }
+        return true;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
+{
+    const label n = system.nCells();
+    const UList<labelPair>& pos = system.positions();
+
+    // Symmetrised block graph without the diagonal
+    labelListList cellCells(n);
+    {
+        List<DynamicList<label>> adjacent(n);
+        for (const labelPair& p : pos)
+        {
+            if (p.first() != p.second())
+            {
+                adjacent[p.first()].append(p.second());
+                adjacent[p.second()].append(p.first());
+            }
+        }
+        forAll(adjacent, c)
+        {
+            std::sort(adjacent[c].begin(), adjacent[c].end());
+            cellCells[c] = labelList
+            (
+                adjacent[c].begin(),
+                std::unique(adjacent[c].begin(), adjacent[c].end())
+            );
+        }
+    }
+
+    order_ = bandCompression(cellCells);
+    labelList rank(n);
+    forAll(order_, i)
+    {
+        rank[order_[i]] = i;
+    }
+
+    // Fill-in: row i of the factors holds the columns of row i of A and,
+    // for each column k < i of it (including fill), the columns > k of row
+    // k of U
+    List<labelList> rows(n);
+    labelList mark(n, -1);
+    for (label i = 0; i < n; ++i)
+    {
+        DynamicList<label> row;
+        std::priority_queue<label, std::vector<label>, std::greater<label>>
+            lower;
+
+        row.append(i);
+        mark[i] = i;
+        for (const label c : cellCells[order_[i]])
+        {
+            const label j = rank[c];
+            mark[j] = i;
+            row.append(j);
+            if (j < i)
+            {
+                lower.push(j);
+            }
+        }
+        while (!lower.empty())
+        {
+            const label k = lower.top();
+            lower.pop();
+            for (const label j : rows[k])
+            {
+                if (j > k && mark[j] != i)
+                {
+                    mark[j] = i;
+                    row.append(j);
+                    if (j < i)
+                    {
+                        lower.push(j);
+                    }
+                }
+            }
+        }
+        std::sort(row.begin(), row.end());
+        rows[i].transfer(row);
+    }
+
+    rowStart_.setSize(n + 1);
+    diag_.setSize(n);
+    rowStart_[0] = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        rowStart_[i + 1] = rowStart_[i] + rows[i].size();
+    }
+    cols_.setSize(rowStart_[n]);
+    for (label i = 0; i < n; ++i)
+    {
+        forAll(rows[i], k)
+        {
+            cols_[rowStart_[i] + k] = rows[i][k];
+            if (rows[i][k] == i)
+            {
+                diag_[i] = rowStart_[i] + k;
+            }
+        }
+    }
+
+    slotOfBlock_.setSize(pos.size());
+    forAll(pos, b)
+    {
+        const label i = rank[pos[b].first()];
+        const label j = rank[pos[b].second()];
+        slotOfBlock_[b] = label
+        (
+            std::lower_bound
+            (
+                cols_.begin() + rowStart_[i],
+                cols_.begin() + rowStart_[i + 1],
+                j
+            ) - cols_.begin()
+        );
+    }
+
+    values_.setSize(36*cols_.size());
+    pivotInverse_.setSize(36*n);
+    slotOfColumn_.setSize(n);
+    slotOfColumn_ = -1;
+    x_.setSize(6*n);
+    nAnalysed_ = pos.size();
+
+    if (debug)
+    {
+        Info<< type() << ": " << n << " block rows, " << pos.size()
+            << " blocks of the system, " << cols_.size()
+            << " blocks of the factors" << endl;
+    }
+}
+
+
+void Foam::beamLinearSolvers::blockLU::scatter(const beamSystem& system)
+{
+    values_ = 0;
+    const UList<beamSystem::block>& blocks = system.blocks();
+    forAll(blocks, b)
+    {
+        const beamSystem::block& B = blocks[b];
+        scalar* v = &values_[36*slotOfBlock_[b]];
+        for (int i = 0; i < 3; ++i)
+        {
+            for (int j = 0; j < 3; ++j)
+            {
+                v[6*i + j] += B.nw.component(3*i + j);
+                v[6*i + 3 + j] += B.npsi.component(3*i + j);
+                v[6*(3 + i) + j] += B.mw.component(3*i + j);
+                v[6*(3 + i) + 3 + j] += B.mpsi.component(3*i + j);
+            }
+        }
+    }
+}
+
+
+bool Foam::beamLinearSolvers::blockLU::factorise()
+{
+    const label n = diag_.size();
+    scalar L[36];
+
+    for (label i = 0; i < n; ++i)
+    {
+        for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
+        {
+            slotOfColumn_[cols_[s]] = s;
+        }
+
+        for (label s = rowStart_[i]; s < diag_[i]; ++s)
+        {
+            const label k = cols_[s];
+            multiply(&values_[36*s], &pivotInverse_[36*k], L);
+            std::copy(L, L + 36, &values_[36*s]);
+
+            for (label t = diag_[k] + 1; t < rowStart_[k + 1]; ++t)
+            {
+                subtractProduct
+                (
+                    L, &values_[36*t], &values_[36*slotOfColumn_[cols_[t]]]
+                );
+            }
+        }
+
+        for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
+        {
+            slotOfColumn_[cols_[s]] = -1;
+        }
+
+        if (!invert(&values_[36*diag_[i]], &pivotInverse_[36*i]))
+        {
+            if (debug)
+            {
+                Info<< type() << ": singular pivot block of cell "
+                    << order_[i] << endl;
+            }
+            return false;
+        }
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
+:
+    beamLinearSolver(),
+    nAnalysed_(-1)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::blockLU::solve
+(
+    beamSystem& system,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    const label n = system.nCells();
+
+    if
+    (
+        system.patternChanged()
+     || nAnalysed_ != system.blocks().size()
+     || diag_.size() != n
+    )
+    {
+        analyse(system);
+        system.clearPatternChanged();
+    }
+
+    scatter(system);
+    if (!factorise())
+    {
+        return false;
+    }
+
+    // Right-hand side -R in elimination order
+    const List<vector>& Rn = system.Rn();
+    const List<vector>& Rm = system.Rm();
+    for (label i = 0; i < n; ++i)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            x_[6*i + a] = -Rn[order_[i]][a];
+            x_[6*i + 3 + a] = -Rm[order_[i]][a];
+        }
+    }
+
+    // Forward substitution with the unit lower factor
+    for (label i = 0; i < n; ++i)
+    {
+        for (label s = rowStart_[i]; s < diag_[i]; ++s)
+        {
+            subtractProductVector
+            (
+                &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
+            );
+        }
+    }
+
+    // Back substitution with the upper factor
+    scalar y[6];
+    for (label i = n - 1; i >= 0; --i)
+    {
+        for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
+        {
+            subtractProductVector
+            (
+                &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
+            );
+        }
+        for (int a = 0; a < 6; ++a)
+        {
+            y[a] = 0;
+            for (int b = 0; b < 6; ++b)
+            {
+                y[a] += pivotInverse_[36*i + 6*a + b]*x_[6*i + b];
+            }
+        }
+        std::copy(y, y + 6, &x_[6*i]);
+    }
+
+    dw.setSize(n);
+    dpsi.setSize(n);
+    bool finite = true;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar* xi = &x_[6*i];
+        dw[order_[i]] = vector(xi[0], xi[1], xi[2]);
+        dpsi[order_[i]] = vector(xi[3], xi[4], xi[5]);
+        for (int a = 0; a < 6; ++a)
+        {
+            finite = finite && std::isfinite(xi[a]);
+        }
+    }
+
+    return finite;
+}
+
+
+// ************************************************************************* //

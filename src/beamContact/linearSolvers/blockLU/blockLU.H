@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beamLinearSolvers::blockLU
+
+Description
+    Sparse direct LU factorisation in 6x6 blocks, one block row per cell.
+
+    The cells are renumbered by Cuthill-McKee (OpenFOAM's bandCompression)
+    on the symmetrised block graph; the fill-in pattern of the factors is
+    computed once and kept while the block pattern does not change. The
+    numeric factorisation is row-oriented block Gaussian elimination with
+    partial pivoting inside each 6x6 diagonal block (no pivoting between
+    cells), so it suits the beam tangent, whose diagonal blocks carry the
+    cell's own stiffness. A (nearly) singular diagonal block makes solve()
+    return false; sparseLU, which pivots across cells, is then the choice.
+
+Usage
+    In the newton dictionary of system/fvSolution:
+    \verbatim
+    linearSolver    blockLU;
+    \endverbatim
+
+SourceFiles
+    blockLU.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beamLinearSolvers_blockLU_H
+#define beamLinearSolvers_blockLU_H
+
+#include "beamLinearSolver.H"
+#include "scalarList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamLinearSolvers
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class blockLU Declaration
+\*---------------------------------------------------------------------------*/
+
+class blockLU
+:
+    public beamLinearSolver
+{
+    // Private Data
+
+        //- Number of system blocks the pattern was analysed for
+        label nAnalysed_;
+
+        //- Cell of each position in the elimination order
+        labelList order_;
+
+        //- Factor pattern by block row (in elimination order): columns of
+        //- row i are cols_[rowStart_[i] .. rowStart_[i+1]-1], ascending
+        labelList rowStart_;
+        labelList cols_;
+
+        //- Slot of the diagonal block of each row
+        labelList diag_;
+
+        //- Slot of each block of the beamSystem
+        labelList slotOfBlock_;
+
+        //- Factor values, 36 per slot (row-major 6x6)
+        scalarList values_;
+
+        //- Inverses of the pivot blocks, 36 per row
+        scalarList pivotInverse_;
+
+        //- Slot of a column in the current row (work array)
+        labelList slotOfColumn_;
+
+        //- Solution work array, 6 per row
+        scalarList x_;
+
+
+    // Private Member Functions
+
+        //- Ordering and fill-in pattern of the factors
+        void analyse(const beamSystem& system);
+
+        //- Copy the blocks of the system into the factor pattern
+        void scatter(const beamSystem& system);
+
+        //- Factorise in place; false if a pivot block is singular
+        bool factorise();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("blockLU");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        explicit blockLU(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~blockLU() = default;
+
+
+    // Member Functions
+
+        virtual bool solve
+        (
+            beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace beamLinearSolvers
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
