@@ -14,6 +14,9 @@ License
 #include "beamEndFvPatchVectorField.H"
 #include "rotationTools.H"
 #include "pointIOField.H"
+#include "calculatedFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "wallPolyPatch.H"
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -44,6 +47,21 @@ Foam::volVectorField Foam::beamModel::outputField
     const dimensionSet& dims
 )
 {
+    // End patches carry the end-face values; on the lateral surface (a
+    // wall) the values are the cell values, so they are not written
+    wordList patchTypes
+    (
+        mesh.boundary().size(),
+        calculatedFvPatchVectorField::typeName
+    );
+    forAll(mesh.boundary(), patchi)
+    {
+        if (isA<wallPolyPatch>(mesh.boundaryMesh()[patchi]))
+        {
+            patchTypes[patchi] = zeroGradientFvPatchVectorField::typeName;
+        }
+    }
+
     return volVectorField
     (
         IOobject
@@ -55,7 +73,8 @@ Foam::volVectorField Foam::beamModel::outputField
             IOobject::AUTO_WRITE
         ),
         mesh,
-        dimensionedVector(dims, Zero)
+        dimensionedVector(dims, Zero),
+        patchTypes
     );
 }
 

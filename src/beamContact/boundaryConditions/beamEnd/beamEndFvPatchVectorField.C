@@ -13,6 +13,7 @@ License
 #include "beamEndFvPatchVectorField.H"
 #include "fvMesh.H"
 #include "IFstream.H"
+#include "wallPolyPatch.H"
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -171,7 +172,8 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
     }
     else
     {
-        fvPatchVectorField::operator=(Zero);
+        // The cell values (the internal field is read before the patches)
+        fvPatchVectorField::operator=(patchInternalField());
     }
 }
 
@@ -228,7 +230,13 @@ void Foam::beamEndFvPatchVectorField::write(Ostream& os) const
     {
         function_->writeData(os);
     }
-    writeEntry("value", os);
+
+    // On the lateral surface (a wall) the values are the cell values and
+    // are not written; they are rebuilt from the cells when read
+    if (!isA<wallPolyPatch>(patch().patch()))
+    {
+        writeEntry("value", os);
+    }
 }
 
 
