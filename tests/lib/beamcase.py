@@ -11,7 +11,7 @@ import subprocess
 import sys
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-RUN = os.path.join(TOP, "tests", "run")
+RUN = os.environ.get("BEAMCONTACT_RUN", os.path.join(TOP, "tests", "run"))
 REFERENCE = os.path.abspath(os.path.join(TOP, "..", "shared", "reference"))
 if "BEAMCONTACT_REFERENCE" in os.environ:
     REFERENCE = os.environ["BEAMCONTACT_REFERENCE"]

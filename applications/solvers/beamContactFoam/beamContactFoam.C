@@ -29,6 +29,7 @@ Description
 #include "fvCFD.H"
 #include "beamModel.H"
 #include "newtonSolver.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,12 +41,17 @@ int main(int argc, char *argv[])
     );
     argList::noParallel();
 
+    const clockTime wallClock;
+
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
 
     beamModel beams(mesh);
     newtonSolver newton(mesh.solutionDict().subDict("newton"));
+
+    clockTime outputTimer;
+    scalar outputTime = 0;
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -79,23 +85,30 @@ int main(int argc, char *argv[])
                 << exit(FatalError);
         }
 
-        beams.storeState();
-        beams.updateFields();
-        beams.writeEnds();
-
-        newton.writeLog(runTime);
-
         Info<< "    converged in " << newton.iterations() << " iterations"
             << nl;
 
+        outputTimer.timeIncrement();
+        beams.storeState();
+        beams.writeEnds();
+        newton.writeLog(runTime);
+
         if (runTime.writeTime())
         {
+            beams.updateFields();
             runTime.write();
             beams.writePoints();
         }
+        outputTime += outputTimer.timeIncrement();
 
         runTime.printExecutionTime(Info);
     }
+
+    Info().precision(3);
+    Info<< "Wall-clock time: assembly " << newton.assemblyTime()
+        << " s, linear solver " << newton.solveTime()
+        << " s, output " << outputTime << " s, total "
+        << wallClock.elapsedTime() << " s" << nl;
 
     Info<< "End\n" << endl;
 

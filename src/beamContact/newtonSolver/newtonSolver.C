@@ -59,7 +59,10 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     log_(),
     iterations_(0),
     residual_(0),
-    correction_(0)
+    correction_(0),
+    timer_(),
+    assemblyTime_(0),
+    solveTime_(0)
 {
     if (maxIterations_ <= 0)
     {
@@ -77,26 +80,35 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
 {
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
+        timer_.timeIncrement();
         beamSystem& system = model.assemble(t);
         residual_ = system.residualNorm();
+        assemblyTime_ += timer_.timeIncrement();
 
-        if (!linearSolver_->solve(system, dw_, dpsi_))
+        const bool solved = linearSolver_->solve(system, dw_, dpsi_);
+        solveTime_ += timer_.timeIncrement();
+        if (!solved)
         {
             WarningInFunction
                 << "Singular or non-finite linear system at time " << t
-                << ", Newton iteration " << iterations_ << endl;
+                << ", Newton iteration " << iterations_
+                << " (linear solver " << linearSolver_->type() << ")" << endl;
             return false;
         }
         model.correct(dw_, dpsi_);
+        assemblyTime_ += timer_.timeIncrement();
 
         const scalar dwNorm = norm(dw_);
         const scalar dpsiNorm = norm(dpsi_);
         correction_ = max(dwNorm, dpsiNorm);
 
+        // Six digits, whatever the writePrecision of the output
+        const label precision = Info().precision(6);
         Info<< "    Newton iteration " << iterations_
             << ": |R| = " << residual_
             << ", |dw| = " << dwNorm
             << ", |dpsi| = " << dpsiNorm << nl;
+        Info().precision(precision);
 
         if (residual_ < residualTolerance_ && correction_ < correctionTolerance_)
         {

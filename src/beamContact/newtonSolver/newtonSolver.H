@@ -26,7 +26,7 @@ Usage
         maxIterations       | iterations per step (> 0)     | no       | 25
         residualTolerance   | tolerance on |R| (N, N m)     | yes      |
         correctionTolerance | tolerance on |phi| (m, rad)    | yes      |
-        linearSolver        | beamLinearSolver type         | no       | sparseLU
+        linearSolver        | beamLinearSolver type         | no       | blockLU
     \endtable
 
     Example:
@@ -36,7 +36,7 @@ Usage
         maxIterations        25;
         residualTolerance    1e-6;
         correctionTolerance  1e-8;
-        linearSolver         sparseLU;
+        linearSolver         blockLU;
     }
     \endverbatim
 
@@ -52,6 +52,7 @@ SourceFiles
 #include "beamLinearSolver.H"
 #include "OFstream.H"
 #include "Time.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -83,6 +84,11 @@ class newtonSolver
         label iterations_;
         scalar residual_;
         scalar correction_;
+
+        //- Wall-clock seconds spent in assembly and in the linear solver
+        clockTime timer_;
+        scalar assemblyTime_;
+        scalar solveTime_;
 
 
 public:
@@ -121,6 +127,18 @@ public:
         scalar correction() const
         {
             return correction_;
+        }
+
+        //- Wall-clock seconds spent so far in assembly (residual, tangent
+        //- and update of the state) and in the linear solver
+        scalar assemblyTime() const
+        {
+            return assemblyTime_;
+        }
+
+        scalar solveTime() const
+        {
+            return solveTime_;
         }
 };
 
