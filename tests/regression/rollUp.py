@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Roll-up into a full circle (reference A1_rollup_exact_circle.csv):
 cantilever L = 10 m, EI = 100 N m^2, end moment M = 2 pi EI/L, 20 cells,
-40 load steps. The end must come back to the clamp within 1e-4 L and every
-step must converge in 3-6 Newton iterations; at intermediate loads the tip
-must lie on the exact circle (constant curvature is reproduced to round-off
-by the end-face treatment, method.md section 2)."""
+40 load steps. The end must come back to the clamp within 1e-4 L (the
+end-face treatment of method.md section 2 closes the full circle to the
+Newton tolerance) and every step must converge in 3-6 Newton iterations
+with quadratic convergence. At intermediate loads the discrete arc differs
+from the exact one by O(h^2) (the chord between cell centres has the
+reference length), so there the order of the tip error is checked."""
 
 import math
 import sys
