@@ -1,9 +1,12 @@
 #!/usr/bin/env python3
-"""45-degree bend (curved reference centreline): order of convergence of
-the tip displacement at the full load from 10/20/40/80 cells against a
-640-cell solution (>= 1.9); and the tip displacement near the literature
-values (Simo & Vu-Quoc 1986: about (-23.5, 13.4, 53.4) m in their axes,
-here (x, -y, z)), within 1 m (the values are read from a figure)."""
+"""45-degree bend (curved reference centreline, tip at (70.711, 29.289, 0)
+m before loading): order of convergence of the tip displacement at the
+full load from 10/20/40/80 cells against a 640-cell solution (>= 1.9); and
+the tip near the literature values at P = 600 N: Bathe & Bolourchi (1979)
+give the tip at (47.2, 15.9, 53.4) m, i.e. the displacement
+(-23.5, -13.4, 53.4) m used here; Simo & Vu-Quoc (1986) give
+(47.23, 15.79, 53.37) m. Both come from 8-element solutions, so the limit
+is 1 m rather than our own discretisation error."""
 
 import math
 import os
