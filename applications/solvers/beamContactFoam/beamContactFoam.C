@@ -66,9 +66,11 @@ int main(int argc, char *argv[])
         if (!newton.solve(beams, runTime.value()))
         {
             const word failedTime(runTime.timeName());
-            beams.restoreState();
             runTime.setTime(lastTime, lastIndex);
-            if (lastIndex > runTime.startTimeIndex())
+            beams.restoreState();
+
+            const bool converged = lastIndex > runTime.startTimeIndex();
+            if (converged)
             {
                 beams.updateFields();
                 runTime.writeNow();
@@ -80,7 +82,8 @@ int main(int argc, char *argv[])
                 << " within " << newton.maxIterations()
                 << " iterations (last |R| = " << newton.residual()
                 << ", |phi| = " << newton.correction() << ")." << nl
-                << "Wrote the last converged state, time "
+                << (converged ? "Wrote" : "Nothing written: the start time"
+                    " holds") << " the last converged state, time "
                 << runTime.timeName() << nl
                 << exit(FatalError);
         }

@@ -112,6 +112,9 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
 
         if (residual_ < residualTolerance_ && correction_ < correctionTolerance_)
         {
+            // End nodes and face resultants of the corrected state
+            model.assemble(t, false);
+            assemblyTime_ += timer_.timeIncrement();
             return true;
         }
     }

@@ -41,7 +41,8 @@ SourceFiles
 namespace Foam
 {
 
-/*---------------------------------------------------------------------------*                  Class beamEndFvPatchVectorField Declaration
+/*---------------------------------------------------------------------------*\
+                  Class beamEndFvPatchVectorField Declaration
 \*---------------------------------------------------------------------------*/
 
 class beamEndFvPatchVectorField

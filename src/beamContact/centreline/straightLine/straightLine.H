@@ -53,7 +53,8 @@ namespace Foam
 namespace beamCentrelines
 {
 
-/*---------------------------------------------------------------------------*                        Class straightLine Declaration
+/*---------------------------------------------------------------------------*\
+                        Class straightLine Declaration
 \*---------------------------------------------------------------------------*/
 
 class straightLine
