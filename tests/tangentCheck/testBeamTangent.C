@@ -41,7 +41,8 @@ int main(int argc, char *argv[])
 
     const bool debug = args.found("debug");
     const scalar tol = args.getOrDefault<scalar>("tolerance", 1e-6);
-    const scalar t = args.getOrDefault<scalar>("time", runTime.endTime().value());
+    const scalar t =
+        args.getOrDefault<scalar>("time", runTime.endTime().value());
     const scalar wScale = args.getOrDefault<scalar>("displacement", 0.1);
     const scalar psiScale = args.getOrDefault<scalar>("rotation", 0.5);
 
@@ -119,7 +120,11 @@ int main(int argc, char *argv[])
             if (mag(J(row, col) - fd) > maxDiff)
             {
                 maxDiff = mag(J(row, col) - fd);
-                if (debug) Info<< row << ' ' << col << ' ' << J(row, col) << ' ' << fd << nl;
+                if (debug)
+                {
+                    Info<< row << ' ' << col << ' ' << J(row, col)
+                        << ' ' << fd << nl;
+                }
             }
         }
     }

@@ -265,7 +265,13 @@ TEST_CASE("beamFace known values", "[beamFace]")
             evaluate
             (
                 s,
-                faceState{vector::zero, tensor::I, vector(1.1*Lf, 0, 0), tensor::I},
+                faceState
+                {
+                    vector::zero,
+                    tensor::I,
+                    vector(1.1*Lf, 0, 0),
+                    tensor::I
+                },
                 false
             )
         );
@@ -327,7 +333,10 @@ TEST_CASE("beamFace is objective", "[beamFace]")
         for (label i = 0; i < 50; ++i)
         {
             const faceSetup s(randomSetup(rnd, gamma));
-            const faceState x(randomState(rnd, s, rnd.position<scalar>(0.1, 3)));
+            const faceState x
+            (
+                randomState(rnd, s, rnd.position<scalar>(0.1, 3))
+            );
             const tensor Q(randomRotation(rnd));
             const vector c(randomVector(rnd, 10));
             const faceState y(moved(x, Q, c));

@@ -25,8 +25,9 @@ Description
     giving wrong numbers in some entries without any warning.
     Measured (GCC 12.2, -O3) without -D__restrict__=: entries 0 and 1 of
     3 wrong, e.g. D[0].xz = 84 instead of -504, D[1].zz = 16758 instead
-    of 4482; entry 2 (the scalar remainder of the loop) is right. Compiling with -D__restrict__=
-    (Make/options) removes the qualifier and the aliasing assumption.
+    of 4482; entry 2 (the scalar remainder of the loop) is right.
+    Compiling with -D__restrict__= (Make/options) removes the qualifier
+    and the aliasing assumption.
 
     The test fails if that flag is removed from Make/options.
 

@@ -129,7 +129,11 @@ scalar backwardError
     forAll(rn, c)
     {
         res = max(res, max(cmptMax(cmptMag(rn[c])), cmptMax(cmptMag(rm[c]))));
-        R = max(R, max(cmptMax(cmptMag(sys.Rn()[c])), cmptMax(cmptMag(sys.Rm()[c]))));
+        R = max
+        (
+            R,
+            max(cmptMax(cmptMag(sys.Rn()[c])), cmptMax(cmptMag(sys.Rm()[c])))
+        );
         x = max(x, max(cmptMax(cmptMag(dw[c])), cmptMax(cmptMag(dpsi[c]))));
         J = max(J, rowSum[c]);
     }
@@ -173,7 +177,11 @@ TEST_CASE("linear solvers solve beam-like block systems", "[linearSolver]")
         scalar diff = 0, size = 0;
         forAll(dw[0], c)
         {
-            diff = max(diff, mag(dw[0][c] - dw[1][c]) + mag(dpsi[0][c] - dpsi[1][c]));
+            diff = max
+            (
+                diff,
+                mag(dw[0][c] - dw[1][c]) + mag(dpsi[0][c] - dpsi[1][c])
+            );
             size = max(size, mag(dw[0][c]) + mag(dpsi[0][c]));
         }
         INFO("difference of the solutions " << diff/size);
@@ -182,7 +190,11 @@ TEST_CASE("linear solvers solve beam-like block systems", "[linearSolver]")
 }
 
 
-TEST_CASE("blockLU redoes the analysis when the pattern grows", "[linearSolver]")
+TEST_CASE
+(
+    "blockLU redoes the analysis when the pattern grows",
+    "[linearSolver]"
+)
 {
     Random rnd(11);
     const label n = 12;

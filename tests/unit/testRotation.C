@@ -90,7 +90,8 @@ TEST_CASE("exp gives proper orthogonal tensors", "[rotation]")
     for (label i = 0; i < 200; ++i)
     {
         // Angles up to 10 rad: exp is defined (and 2pi periodic) for all
-        const scalar t = (i < 5) ? ::pow(10.0, -2.0*i - 2) : 10*rnd.sample01<scalar>();
+        const scalar t =
+            (i < 5) ? ::pow(10.0, -2.0*i - 2) : 10*rnd.sample01<scalar>();
         const vector n(randomUnitVector(rnd));
         const tensor R(rotation::exp(t*n));
         INFO("angle = " << t << ", axis = " << str(n));
@@ -318,7 +319,12 @@ TEST_CASE("leftJacobian matches a finite difference of exp", "[rotation]")
             }
 
             const tensor J(rotation::leftJacobian(v));
-            INFO("v = " << str(v) << "\nJ    = " << str(J) << "\nJ_fd = " << str(Jfd));
+            INFO
+            (
+                "v = " << str(v)
+             << "\nJ    = " << str(J)
+             << "\nJ_fd = " << str(Jfd)
+            );
             CHECK(maxAbs(J - Jfd) < tol);
         }
     }

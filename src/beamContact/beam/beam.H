@@ -37,7 +37,8 @@ Usage
         centreline   | reference centreline (beamCentreline) | yes    |
         crossSection | cross-section (beamSection)         | yes      |
         material     | material (beamSection)              | yes      |
-        lineLoad     | dead distributed load (N/m), Function1 of time | no | none
+        lineLoad     | dead distributed load (N/m),        | no       | none
+                     | Function1 of time                   |          |
     \endtable
 
 SourceFiles

@@ -20,9 +20,10 @@ Description
 Usage
     constant/beamProperties:
     \table
-        Property           | Description                     | Required | Default
-        beams              | dictionary of beams (see beam)  | yes      |
-        crossSectionPoints | polygon points of a cross-section (>= 3) | no | 16
+        Property           | Description                    | Required | Default
+        beams              | dictionary of beams (see beam) | yes      |
+        crossSectionPoints | polygon points of a            | no       | 16
+                           | cross-section (>= 3)           |          |
     \endtable
 
     Example:

@@ -110,7 +110,11 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
             << ", |dpsi| = " << dpsiNorm << nl;
         Info().precision(precision);
 
-        if (residual_ < residualTolerance_ && correction_ < correctionTolerance_)
+        if
+        (
+            residual_ < residualTolerance_
+         && correction_ < correctionTolerance_
+        )
         {
             // End nodes and face resultants of the corrected state
             model.assemble(t, false);

@@ -117,7 +117,10 @@ public:
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
-            return tmp<fvPatchVectorField>(new deadForceFvPatchVectorField(*this));
+            return tmp<fvPatchVectorField>
+            (
+                new deadForceFvPatchVectorField(*this)
+            );
         }
 
         //- Construct and return a clone setting internal field reference
@@ -126,7 +129,10 @@ public:
             const DimensionedField<vector, volMesh>& iF
         ) const
         {
-            return tmp<fvPatchVectorField>(new deadForceFvPatchVectorField(*this, iF));
+            return tmp<fvPatchVectorField>
+            (
+                new deadForceFvPatchVectorField(*this, iF)
+            );
         }
 
 

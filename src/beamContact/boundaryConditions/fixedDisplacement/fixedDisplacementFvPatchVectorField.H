@@ -84,7 +84,14 @@ public:
             const dictionary& dict
         )
         :
-            beamEndFvPatchVectorField(p, iF, dict, "displacement", role::translation)
+            beamEndFvPatchVectorField
+            (
+                p,
+                iF,
+                dict,
+                "displacement",
+                role::translation
+            )
         {}
 
         //- Construct by mapping onto a new patch
@@ -100,7 +107,10 @@ public:
         {}
 
         //- Copy construct
-        fixedDisplacementFvPatchVectorField(const fixedDisplacementFvPatchVectorField& ptf)
+        fixedDisplacementFvPatchVectorField
+        (
+            const fixedDisplacementFvPatchVectorField& ptf
+        )
         :
             beamEndFvPatchVectorField(ptf)
         {}
@@ -118,7 +128,10 @@ public:
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
-            return tmp<fvPatchVectorField>(new fixedDisplacementFvPatchVectorField(*this));
+            return tmp<fvPatchVectorField>
+            (
+                new fixedDisplacementFvPatchVectorField(*this)
+            );
         }
 
         //- Construct and return a clone setting internal field reference
@@ -127,7 +140,10 @@ public:
             const DimensionedField<vector, volMesh>& iF
         ) const
         {
-            return tmp<fvPatchVectorField>(new fixedDisplacementFvPatchVectorField(*this, iF));
+            return tmp<fvPatchVectorField>
+            (
+                new fixedDisplacementFvPatchVectorField(*this, iF)
+            );
         }
 
 

@@ -100,7 +100,10 @@ public:
         {}
 
         //- Copy construct
-        fixedRotationFvPatchVectorField(const fixedRotationFvPatchVectorField& ptf)
+        fixedRotationFvPatchVectorField
+        (
+            const fixedRotationFvPatchVectorField& ptf
+        )
         :
             beamEndFvPatchVectorField(ptf)
         {}
@@ -118,7 +121,10 @@ public:
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
-            return tmp<fvPatchVectorField>(new fixedRotationFvPatchVectorField(*this));
+            return tmp<fvPatchVectorField>
+            (
+                new fixedRotationFvPatchVectorField(*this)
+            );
         }
 
         //- Construct and return a clone setting internal field reference
@@ -127,7 +133,10 @@ public:
             const DimensionedField<vector, volMesh>& iF
         ) const
         {
-            return tmp<fvPatchVectorField>(new fixedRotationFvPatchVectorField(*this, iF));
+            return tmp<fvPatchVectorField>
+            (
+                new fixedRotationFvPatchVectorField(*this, iF)
+            );
         }
 
 

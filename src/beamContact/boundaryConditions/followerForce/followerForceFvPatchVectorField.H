@@ -20,7 +20,8 @@ Usage
     \table
         Property     | Description                        | Required | Default
         type         | followerForce                     | yes      |
-        force        | force in the reference frame (N), Function1 of time | yes |
+        force        | force in the reference frame (N),  | yes      |
+                     | Function1 of time                  |          |
     \endtable
 
     Example of the boundary condition specification:
@@ -101,7 +102,10 @@ public:
         {}
 
         //- Copy construct
-        followerForceFvPatchVectorField(const followerForceFvPatchVectorField& ptf)
+        followerForceFvPatchVectorField
+        (
+            const followerForceFvPatchVectorField& ptf
+        )
         :
             beamEndFvPatchVectorField(ptf)
         {}
@@ -119,7 +123,10 @@ public:
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
-            return tmp<fvPatchVectorField>(new followerForceFvPatchVectorField(*this));
+            return tmp<fvPatchVectorField>
+            (
+                new followerForceFvPatchVectorField(*this)
+            );
         }
 
         //- Construct and return a clone setting internal field reference
@@ -128,7 +135,10 @@ public:
             const DimensionedField<vector, volMesh>& iF
         ) const
         {
-            return tmp<fvPatchVectorField>(new followerForceFvPatchVectorField(*this, iF));
+            return tmp<fvPatchVectorField>
+            (
+                new followerForceFvPatchVectorField(*this, iF)
+            );
         }
 
 

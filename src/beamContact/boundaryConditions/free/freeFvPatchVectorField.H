@@ -117,7 +117,10 @@ public:
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
-            return tmp<fvPatchVectorField>(new freeFvPatchVectorField(*this));
+            return tmp<fvPatchVectorField>
+            (
+                new freeFvPatchVectorField(*this)
+            );
         }
 
         //- Construct and return a clone setting internal field reference
@@ -126,7 +129,10 @@ public:
             const DimensionedField<vector, volMesh>& iF
         ) const
         {
-            return tmp<fvPatchVectorField>(new freeFvPatchVectorField(*this, iF));
+            return tmp<fvPatchVectorField>
+            (
+                new freeFvPatchVectorField(*this, iF)
+            );
         }
 
 

@@ -16,12 +16,14 @@ Description
 
 Usage
     \table
-        Property     | Description                         | Required | Default
-        type         | straightLine                        | yes      |
-        start        | start point (m)                     | yes      |
-        direction    | direction of the beam (normalised)  | yes      |
-        length       | length L > 0 (m)                    | yes      |
-        orientation  | direction of the cross-section axis d2 | no | least aligned global axis
+        Property     | Description                 | Required | Default
+        type         | straightLine                | yes      |
+        start        | start point (m)             | yes      |
+        direction    | direction of the beam       | yes      |
+                     | (normalised)                |          |
+        length       | length L > 0 (m)            | yes      |
+        orientation  | direction of the            | no       | least aligned
+                     | cross-section axis d2       |          | global axis
     \endtable
 
     Example:
