@@ -19,8 +19,9 @@ Description
     solution is below 1e-14 (a backward-stable direct solve in double
     precision reaches a small multiple of 1.1e-16 times a growth factor;
     1e-14 leaves two decades for growth), the two solvers agree, the
-    factorisation is redone when the block pattern grows, and a singular
-    system is reported as such.
+    factorisation is redone when the block pattern grows, a system whose
+    diagonal blocks are singular is still solved (blockLU hands it to
+    sparseLU), and a singular system is reported as such.
 
 \*---------------------------------------------------------------------------*/
 
@@ -192,28 +193,39 @@ TEST_CASE("linear solvers solve beam-like block systems", "[linearSolver]")
 
 TEST_CASE
 (
-    "blockLU redoes the analysis when the pattern grows",
+    "the factorisation is redone when the pattern grows",
     "[linearSolver]"
 )
 {
-    Random rnd(11);
-    const label n = 12;
-    beamSystem sys(2*n);
-    fillSystem(sys, rnd, n);
+    for (const word type : {"sparseLU", "blockLU"})
+    {
+        INFO(type);
+        Random rnd(11);
+        const label n = 12;
+        beamSystem sys(2*n);
+        fillSystem(sys, rnd, n);
 
-    autoPtr<beamLinearSolver> solver(newSolver("blockLU"));
-    List<vector> dw, dpsi;
-    REQUIRE(solver->solve(sys, dw, dpsi));
-    CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+        autoPtr<beamLinearSolver> solver(newSolver(type));
+        List<vector> dw, dpsi;
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        CHECK(backwardError(sys, dw, dpsi) < 1e-14);
 
-    // A new contact pair: the first iteration with it must be solved
-    // exactly, which needs the new block (and its fill) in the factors
-    randomBlock(sys, rnd, 0, 2*n - 3);
-    randomBlock(sys, rnd, 2*n - 3, 0);
-    REQUIRE(sys.patternChanged());
-    REQUIRE(solver->solve(sys, dw, dpsi));
-    CHECK_FALSE(sys.patternChanged());
-    CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+        // A new contact pair: the first iteration with it must be solved
+        // exactly, which needs the new block (and its fill) in the factors
+        randomBlock(sys, rnd, 0, 2*n - 3);
+        randomBlock(sys, rnd, 2*n - 3, 0);
+        REQUIRE(sys.patternChanged());
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        CHECK_FALSE(sys.patternChanged());
+        CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+
+        // Growth that another user of the system has already acknowledged
+        // (clearPatternChanged) must be detected all the same
+        randomBlock(sys, rnd, 3, 2*n - 5);
+        sys.clearPatternChanged();
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+    }
 }
 
 
@@ -246,9 +258,11 @@ TEST_CASE("a singular system is reported", "[linearSolver]")
         }
     }
 
-    SECTION("blockLU needs nonsingular diagonal blocks, sparseLU does not")
+    SECTION("singular pivot blocks: blockLU hands over to sparseLU")
     {
-        // Two cells coupled only through off-diagonal identity blocks
+        // Two cells coupled only through off-diagonal identity blocks: the
+        // diagonal blocks are zero, so elimination needs pivoting across
+        // cells. The solution of J dx = -R is dx_0 = -R_1, dx_1 = -R_0.
         beamSystem sys(2);
         for (const labelPair& p : {labelPair(0, 1), labelPair(1, 0)})
         {
@@ -266,10 +280,15 @@ TEST_CASE("a singular system is reported", "[linearSolver]")
         sys.addResidual(0, vector(1, 2, 3), vector(4, 5, 6));
         sys.addResidual(1, vector(7, 8, 9), vector(10, 11, 12));
 
-        CHECK_FALSE(newSolver("blockLU")->solve(sys, dw, dpsi));
-        REQUIRE(newSolver("sparseLU")->solve(sys, dw, dpsi));
-        CHECK(mag(dw[1] + vector(1, 2, 3)) < 1e-14);
-        CHECK(mag(dpsi[0] + vector(10, 11, 12)) < 1e-14);
+        for (const word type : {"sparseLU", "blockLU"})
+        {
+            INFO(type);
+            REQUIRE(newSolver(type)->solve(sys, dw, dpsi));
+            CHECK(mag(dw[0] + vector(7, 8, 9)) < 1e-14);
+            CHECK(mag(dpsi[0] + vector(10, 11, 12)) < 1e-14);
+            CHECK(mag(dw[1] + vector(1, 2, 3)) < 1e-14);
+            CHECK(mag(dpsi[1] + vector(4, 5, 6)) < 1e-14);
+        }
     }
 }
 

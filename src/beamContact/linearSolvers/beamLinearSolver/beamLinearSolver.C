@@ -21,29 +21,4 @@ namespace Foam
 }
 
 
-// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
-
-Foam::autoPtr<Foam::beamLinearSolver> Foam::beamLinearSolver::New
-(
-    const dictionary& dict
-)
-{
-    const word solverType(dict.getOrDefault<word>("linearSolver", "blockLU"));
-
-    auto cstrIter = dictionaryConstructorTablePtr_->cfind(solverType);
-
-    if (!cstrIter.found())
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown linear solver '" << solverType << "' for entry"
-            << " 'linearSolver' in dictionary " << dict.name() << nl << nl
-            << "Valid linear solvers are "
-            << dictionaryConstructorTablePtr_->sortedToc() << nl
-            << exit(FatalIOError);
-    }
-
-    return cstrIter()(dict);
-}
-
-
 // ************************************************************************* //

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "blockLU.H"
+#include "denseBlocks.H"
 #include "bandCompression.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -28,135 +29,6 @@ namespace beamLinearSolvers
     defineTypeNameAndDebug(blockLU, 0);
     addToRunTimeSelectionTable(beamLinearSolver, blockLU, dictionary);
 }
-}
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-    using Foam::scalar;
-
-    //- C = A B for row-major 6x6 blocks
-    inline void multiply(const scalar* A, const scalar* B, scalar* C)
-    {
-        for (int i = 0; i < 6; ++i)
-        {
-            for (int j = 0; j < 6; ++j)
-            {
-                scalar s = 0;
-                for (int k = 0; k < 6; ++k)
-                {
-                    s += A[6*i + k]*B[6*k + j];
-                }
-                C[6*i + j] = s;
-            }
-        }
-    }
-
-    //- C -= A B
-    inline void subtractProduct(const scalar* A, const scalar* B, scalar* C)
-    {
-        for (int i = 0; i < 6; ++i)
-        {
-            for (int k = 0; k < 6; ++k)
-            {
-                const scalar a = A[6*i + k];
-                for (int j = 0; j < 6; ++j)
-                {
-                    C[6*i + j] -= a*B[6*k + j];
-                }
-            }
-        }
-    }
-
-    //- y -= A x
-    inline void subtractProductVector
-    (
-        const scalar* A,
-        const scalar* x,
-        scalar* y
-    )
-    {
-        for (int i = 0; i < 6; ++i)
-        {
-            scalar s = 0;
-            for (int k = 0; k < 6; ++k)
-            {
-                s += A[6*i + k]*x[k];
-            }
-            y[i] -= s;
-        }
-    }
-
-    //- Inverse of a 6x6 block by Gauss-Jordan elimination with partial
-    //- pivoting; false if a pivot is zero relative to the largest entry
-    bool invert(const scalar* A, scalar* Ainv)
-    {
-        scalar a[6][12];
-        scalar largest = 0;
-        for (int i = 0; i < 6; ++i)
-        {
-            for (int j = 0; j < 6; ++j)
-            {
-                a[i][j] = A[6*i + j];
-                a[i][6 + j] = (i == j ? 1 : 0);
-                largest = Foam::max(largest, Foam::mag(a[i][j]));
-            }
-        }
-        if (!(largest > 0) || !std::isfinite(largest))
-        {
-            return false;
-        }
-
-        for (int c = 0; c < 6; ++c)
-        {
-            int p = c;
-            for (int r = c + 1; r < 6; ++r)
-            {
-                if (Foam::mag(a[r][c]) > Foam::mag(a[p][c]))
-                {
-                    p = r;
-                }
-            }
-            if (Foam::mag(a[p][c]) <= 1e-14*largest)
-            {
-                return false;
-            }
-            if (p != c)
-            {
-                for (int j = 0; j < 12; ++j)
-                {
-                    std::swap(a[p][j], a[c][j]);
-                }
-            }
-            const scalar d = 1/a[c][c];
-            for (int j = 0; j < 12; ++j)
-            {
-                a[c][j] *= d;
-            }
-            for (int r = 0; r < 6; ++r)
-            {
-                const scalar f = a[r][c];
-                if (r != c && f != 0)
-                {
-                    for (int j = 0; j < 12; ++j)
-                    {
-                        a[r][j] -= f*a[c][j];
-                    }
-                }
-            }
-        }
-
-        for (int i = 0; i < 6; ++i)
-        {
-            for (int j = 0; j < 6; ++j)
-            {
-                Ainv[6*i + j] = a[i][6 + j];
-            }
-        }
-        return true;
-    }
 }
 
 
@@ -330,12 +202,12 @@ bool Foam::beamLinearSolvers::blockLU::factorise()
         for (label s = rowStart_[i]; s < diag_[i]; ++s)
         {
             const label k = cols_[s];
-            multiply(&values_[36*s], &pivotInverse_[36*k], L);
+            denseBlocks::multiply(&values_[36*s], &pivotInverse_[36*k], L);
             std::copy(L, L + 36, &values_[36*s]);
 
             for (label t = diag_[k] + 1; t < rowStart_[k + 1]; ++t)
             {
-                subtractProduct
+                denseBlocks::subtractProduct
                 (
                     L, &values_[36*t], &values_[36*slotOfColumn_[cols_[t]]]
                 );
@@ -347,7 +219,7 @@ bool Foam::beamLinearSolvers::blockLU::factorise()
             slotOfColumn_[cols_[s]] = -1;
         }
 
-        if (!invert(&values_[36*diag_[i]], &pivotInverse_[36*i]))
+        if (!denseBlocks::invert(&values_[36*diag_[i]], &pivotInverse_[36*i]))
         {
             if (debug)
             {
@@ -395,7 +267,18 @@ bool Foam::beamLinearSolvers::blockLU::solve
     scatter(system);
     if (!factorise())
     {
-        return false;
+        if (!fallback_.valid())
+        {
+            WarningInFunction
+                << "Singular pivot block: the system needs pivoting across"
+                << " cells. Solving it, and any later one with a singular"
+                << " pivot block, by sparseLU" << endl;
+
+            dictionary dict;
+            dict.add("linearSolver", "sparseLU");
+            fallback_ = beamLinearSolver::New(dict);
+        }
+        return fallback_->solve(system, dw, dpsi);
     }
 
     // Right-hand side -R in elimination order
@@ -415,7 +298,7 @@ bool Foam::beamLinearSolvers::blockLU::solve
     {
         for (label s = rowStart_[i]; s < diag_[i]; ++s)
         {
-            subtractProductVector
+            denseBlocks::subtractProductVector
             (
                 &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
             );
@@ -428,7 +311,7 @@ bool Foam::beamLinearSolvers::blockLU::solve
     {
         for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
         {
-            subtractProductVector
+            denseBlocks::subtractProductVector
             (
                 &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
             );

@@ -20,8 +20,10 @@ Description
     numeric factorisation is row-oriented block Gaussian elimination with
     partial pivoting inside each 6x6 diagonal block (no pivoting between
     cells), so it suits the beam tangent, whose diagonal blocks carry the
-    cell's own stiffness. A (nearly) singular diagonal block makes solve()
-    return false; sparseLU, which pivots across cells, is then the choice.
+    cell's own stiffness. Should a pivot block be singular, the system is
+    solved by sparseLU (Eigen's SparseLU, pivoting across cells) instead,
+    with a warning the first time; solve() returns false only if that
+    fails too.
 
 Usage
     In the newton dictionary of system/fvSolution:
@@ -31,6 +33,7 @@ Usage
 
 SourceFiles
     blockLU.C
+    denseBlocks.H
 
 \*---------------------------------------------------------------------------*/
 
@@ -85,6 +88,9 @@ class blockLU
 
         //- Solution work array, 6 per row
         scalarList x_;
+
+        //- Solver for systems with a singular pivot block (made on demand)
+        autoPtr<beamLinearSolver> fallback_;
 
 
     // Private Member Functions

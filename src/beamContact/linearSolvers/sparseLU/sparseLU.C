@@ -36,6 +36,7 @@ struct Foam::beamLinearSolvers::sparseLU::eigenData
     std::vector<Eigen::Triplet<double, int>> triplets;
     Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
     bool analysed = false;
+    Foam::label nAnalysed = -1;
 };
 
 
@@ -98,8 +99,16 @@ bool Foam::beamLinearSolvers::sparseLU::solve
         }
     }
 
-    if (system.patternChanged() || d.A.rows() != n)
+    // The pattern only grows, so a changed number of blocks is a changed
+    // pattern (also when another solver has cleared patternChanged)
+    if
+    (
+        system.patternChanged()
+     || d.A.rows() != n
+     || d.nAnalysed != system.blocks().size()
+    )
     {
+        d.nAnalysed = system.blocks().size();
         d.A.resize(n, n);
         d.analysed = false;
     }

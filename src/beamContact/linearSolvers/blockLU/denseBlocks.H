@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Namespace
+    Foam::denseBlocks
+
+Description
+    Kernels on dense 6x6 blocks stored row-major in 36 scalars: products,
+    matrix-vector update and the inverse by Gauss-Jordan elimination with
+    partial pivoting. Used by blockLU.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef denseBlocks_H
+#define denseBlocks_H
+
+#include "scalar.H"
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace denseBlocks
+{
+
+    //- C = A B for row-major 6x6 blocks
+    inline void multiply(const scalar* A, const scalar* B, scalar* C)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                scalar s = 0;
+                for (int k = 0; k < 6; ++k)
+                {
+                    s += A[6*i + k]*B[6*k + j];
+                }
+                C[6*i + j] = s;
+            }
+        }
+    }
+
+    //- C -= A B
+    inline void subtractProduct(const scalar* A, const scalar* B, scalar* C)
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int k = 0; k < 6; ++k)
+            {
+                const scalar a = A[6*i + k];
+                for (int j = 0; j < 6; ++j)
+                {
+                    C[6*i + j] -= a*B[6*k + j];
+                }
+            }
+        }
+    }
+
+    //- y -= A x
+    inline void subtractProductVector
+    (
+        const scalar* A,
+        const scalar* x,
+        scalar* y
+    )
+    {
+        for (int i = 0; i < 6; ++i)
+        {
+            scalar s = 0;
+            for (int k = 0; k < 6; ++k)
+            {
+                s += A[6*i + k]*x[k];
+            }
+            y[i] -= s;
+        }
+    }
+
+    //- Inverse of a 6x6 block by Gauss-Jordan elimination with partial
+    //- pivoting; false if a pivot is zero relative to the largest entry
+    inline bool invert(const scalar* A, scalar* Ainv)
+    {
+        scalar a[6][12];
+        scalar largest = 0;
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                a[i][j] = A[6*i + j];
+                a[i][6 + j] = (i == j ? 1 : 0);
+                largest = Foam::max(largest, Foam::mag(a[i][j]));
+            }
+        }
+        if (!(largest > 0) || !std::isfinite(largest))
+        {
+            return false;
+        }
+
+        for (int c = 0; c < 6; ++c)
+        {
+            int p = c;
+            for (int r = c + 1; r < 6; ++r)
+            {
+                if (Foam::mag(a[r][c]) > Foam::mag(a[p][c]))
+                {
+                    p = r;
+                }
+            }
+            if (Foam::mag(a[p][c]) <= 1e-14*largest)
+            {
+                return false;
+            }
+            if (p != c)
+            {
+                for (int j = 0; j < 12; ++j)
+                {
+                    std::swap(a[p][j], a[c][j]);
+                }
+            }
+            const scalar d = 1/a[c][c];
+            for (int j = 0; j < 12; ++j)
+            {
+                a[c][j] *= d;
+            }
+            for (int r = 0; r < 6; ++r)
+            {
+                const scalar f = a[r][c];
+                if (r != c && f != 0)
+                {
+                    for (int j = 0; j < 12; ++j)
+                    {
+                        a[r][j] -= f*a[c][j];
+                    }
+                }
+            }
+        }
+
+        for (int i = 0; i < 6; ++i)
+        {
+            for (int j = 0; j < 6; ++j)
+            {
+                Ainv[6*i + j] = a[i][6 + j];
+            }
+        }
+        return true;
+    }
+
+} // End namespace denseBlocks
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
