@@ -10,9 +10,9 @@ printed) and the same number of iterations.
 
 Cases:
   rollUp, restart at t = 0.7 (startFrom latestTime): the tip has turned by
-      1.4 pi and the 6 cells nearest the tip by more than pi, so the stored
-      rotation vector Theta = log(Lambda Lambda0^T) (|Theta| <= pi) is the
-      wrapped one; the run must still end at the full 2 pi circle.
+      1.4 pi and the 6 cells nearest the tip by more than pi: the stored
+      rotation vector Theta must be the total rotation (continuous in
+      time, not wrapped to pi), and the run must end at the full circle.
   rollUp, restart at t = 0.5 (startFrom startTime; startTime 0.5): the tip
       node is at exactly pi, the ill-conditioned branch of the logarithm.
   followerLoad (40 cells, 100 steps), restart at t = 0.5: a follower force
@@ -246,23 +246,22 @@ def restart_pair(label, tutorial, entries, tRestart, mode, Fs, Ms):
 L, N = 10.0, 20
 M = 2*math.pi*100.0/L          # end moment at t = 1 (N m)
 
-# The restart directory holds wrapped rotation vectors: at t = 0.7 cell i
-# has turned by kappa s_i = 1.4 pi (i + 1/2)/N about z; beyond pi the
-# stored Theta_z must be kappa s_i - 2 pi (log of the rotation, |.| <= pi)
+# The restart directory holds the total rotation vectors, continuous in
+# time (not wrapped to |Theta| <= pi): at t = 0.7 cell i has turned by
+# kappa s_i = 1.4 pi (i + 1/2)/N about z, beyond pi for the cells nearest
+# the tip, and the stored Theta_z must be exactly that
 A, B, eb = restart_pair("rollUp07", "beams/rollUp", (), "0.7", "latestTime",
                         M/L, M)
 th = read_field(os.path.join(B, "0.7", "Theta"), ())["internalField"]
 exact = [0.7*2*math.pi*(i + 0.5)/N for i in range(N)]
-wrapped = [i for i in range(N) if exact[i] > math.pi]
-err = max(abs(th[i][2] - (exact[i] - (2*math.pi if exact[i] > math.pi
-                                      else 0.0))) for i in range(N))
-check(len(wrapped) > 0 and err < 1e-6,
+beyond = [i for i in range(N) if exact[i] > math.pi]
+err = max(abs(th[i][2] - exact[i]) for i in range(N))
+check(len(beyond) > 0 and err < 1e-6,
       "rollUp07: restart field 0.7/Theta has %d cells beyond pi (total"
-      " rotation up to %.4f rad, stored as Theta_z down to %.4f); stored ="
-      " wrapped exact rotation within %.1e rad" % (len(wrapped),
-                                                   max(exact),
-                                                   min(t[2] for t in th),
-                                                   err))
+      " rotation up to %.4f rad, stored Theta_z up to %.4f); stored ="
+      " exact total rotation within %.1e rad" % (len(beyond), max(exact),
+                                                 max(t[2] for t in th),
+                                                 err))
 
 # Final tip of B: back at the clamp with the total rotation 2 pi (identity)
 tipW = vec(eb, "cantilever_end_W", -1)

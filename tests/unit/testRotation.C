@@ -170,6 +170,48 @@ TEST_CASE("exp known values and composition", "[rotation]")
 }
 
 
+TEST_CASE("unwrap recovers a continuous rotation vector", "[rotation]")
+{
+    Random rnd(17);
+
+    // A rotation vector of any length along a fixed axis, followed in
+    // steps of less than pi: log wraps it to |.| <= pi, unwrap with the
+    // previous value as reference must give back the vector itself
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        const vector axis(randomUnitVector(rnd));
+        vector previous(-20*axis);
+        for (scalar phi = -20; phi <= 20; phi += 0.37)
+        {
+            const vector v(phi*axis);
+            const vector u
+            (
+                rotation::unwrap(rotation::log(rotation::exp(v)), previous)
+            );
+            INFO("phi = " << phi);
+            CHECK(mag(u - v) < 1e-12*(1 + mag(v)));
+            previous = u;
+        }
+    }
+
+    // Whatever the reference, the result is the same rotation
+    for (int i = 0; i < 200; ++i)
+    {
+        const vector v(randomVector(rnd, 3.1));
+        const vector u(rotation::unwrap(v, randomVector(rnd, 30)));
+        CHECK(maxAbs(rotation::exp(u) - rotation::exp(v)) < 1e-12);
+    }
+
+    // The identity keeps the reference's axis: 2 pi k along it
+    const vector p(0, 0, 6.2);
+    CHECK
+    (
+        mag(rotation::unwrap(vector::zero, p)
+      - vector(0, 0, constant::mathematical::twoPi)) < 1e-15
+    );
+}
+
+
 TEST_CASE("log inverts exp", "[rotation]")
 {
     Random rnd(14);

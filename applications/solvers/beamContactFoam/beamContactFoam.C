@@ -96,9 +96,13 @@ int main(int argc, char *argv[])
         beams.writeEnds();
         newton.writeLog(runTime);
 
-        if (runTime.writeTime())
+        // Fields for writing, and for function objects at every step
+        if (runTime.writeTime() || runTime.functionObjects().size())
         {
             beams.updateFields();
+        }
+        if (runTime.writeTime())
+        {
             runTime.write();
             beams.writePoints();
         }

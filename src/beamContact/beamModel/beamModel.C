@@ -139,12 +139,15 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     system_(beams_.nCells()),
     wStored_(beams_.size()),
     LambdaStored_(beams_.size()),
+    thetaStored_(beams_.size()),
+    thetaEndStored_(beams_.size()),
     endsFile_()
 {
     checkMesh();
 
-    for (beam& b : beams_)
+    forAll(beams_, bi)
     {
+        beam& b = beams_[bi];
         const label s = endPatch(b, 0);
         const label e = endPatch(b, 1);
         typedef beamEndFvPatchVectorField bc;
@@ -164,8 +167,16 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
             vectorField(SubList<vector>(Theta_.primitiveField(), b.nCells(),
                 b.start()))
         );
+
+        // The rotation vectors as read are the references for continuity
+        thetaStored_[bi] =
+            SubList<vector>(Theta_.primitiveField(), b.nCells(), b.start());
+        thetaEndStored_[bi][0] = Theta_.boundaryField()[s][0];
+        thetaEndStored_[bi][1] = Theta_.boundaryField()[e][0];
     }
 
+    // End nodes of the initial state
+    assemble(mesh.time().value(), false);
     storeState();
 }
 
@@ -200,8 +211,27 @@ void Foam::beamModel::storeState()
 {
     forAll(beams_, bi)
     {
-        wStored_[bi] = beams_[bi].w();
-        LambdaStored_[bi] = beams_[bi].Lambda();
+        const beam& b = beams_[bi];
+        wStored_[bi] = b.w();
+        LambdaStored_[bi] = b.Lambda();
+
+        vectorField& theta = thetaStored_[bi];
+        forAll(theta, i)
+        {
+            theta[i] = rotation::unwrap
+            (
+                rotation::log(b.Lambda()[i] & b.Lambda0()[i].T()),
+                theta[i]
+            );
+        }
+        for (label e = 0; e < 2; ++e)
+        {
+            thetaEndStored_[bi][e] = rotation::unwrap
+            (
+                rotation::log(b.end(e).Lambda & b.Lambda0End(e).T()),
+                thetaEndStored_[bi][e]
+            );
+        }
     }
 }
 
@@ -226,14 +256,15 @@ void Foam::beamModel::updateFields()
     vectorField& M = moment_.primitiveFieldRef();
 
     vectorField n, m;
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
+        const beam& b = beams_[bi];
         b.cellResultants(n, m);
         for (label i = 0; i < b.nCells(); ++i)
         {
             const label c = b.start() + i;
             W[c] = b.w()[i];
-            Theta[c] = rotation::log(b.Lambda()[i] & b.Lambda0()[i].T());
+            Theta[c] = thetaStored_[bi][i];
             F[c] = n[i];
             M[c] = m[i];
         }
@@ -250,8 +281,9 @@ void Foam::beamModel::updateFields()
     }
 
     // End patches: the end-node values
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
+        const beam& b = beams_[bi];
         for (label e = 0; e < 2; ++e)
         {
             const label patchi = endPatch(b, e);
@@ -259,8 +291,7 @@ void Foam::beamModel::updateFields()
             const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
 
             W_.boundaryFieldRef()[patchi] == (node.r - b.r0End(e));
-            Theta_.boundaryFieldRef()[patchi] ==
-                rotation::log(node.Lambda & b.Lambda0End(e).T());
+            Theta_.boundaryFieldRef()[patchi] == thetaEndStored_[bi][e];
             force_.boundaryFieldRef()[patchi] == f.n;
             moment_.boundaryFieldRef()[patchi] == f.m;
         }
@@ -302,8 +333,9 @@ void Foam::beamModel::writeEnds()
     OFstream& os = endsFile_();
     os.precision(12);
     os  << mesh_.time().value();
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
+        const beam& b = beams_[bi];
         for (label e = 0; e < 2; ++e)
         {
             const beam::endNode& node = b.end(e);
@@ -311,7 +343,7 @@ void Foam::beamModel::writeEnds()
             const vector v[4] =
             {
                 node.r - b.r0End(e),
-                rotation::log(node.Lambda & b.Lambda0End(e).T()),
+                thetaEndStored_[bi][e],
                 f.n,
                 f.m
             };

@@ -67,6 +67,11 @@ class beamModel
         List<vectorField> wStored_;
         List<tensorField> LambdaStored_;
 
+        //- Rotation vectors of the last converged state (cells and end
+        //- nodes), kept continuous in time rather than wrapped to pi
+        List<vectorField> thetaStored_;
+        List<FixedList<vector, 2>> thetaEndStored_;
+
         //- End values per time step
         autoPtr<OFstream> endsFile_;
 

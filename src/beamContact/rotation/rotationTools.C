@@ -16,6 +16,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rotationTools.H"
+#include "mathematicalConstants.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -85,6 +87,36 @@ Foam::vector Foam::rotation::log(const tensor& R)
         n = -n;
     }
     return t*n;
+}
+
+
+Foam::vector Foam::rotation::unwrap
+(
+    const vector& theta,
+    const vector& previous
+)
+{
+    const scalar phi = mag(theta);
+    const scalar twoPi = constant::mathematical::twoPi;
+
+    vector axis;
+    if (phi > 1e-12)
+    {
+        axis = theta/phi;
+    }
+    else if (mag(previous) > 1e-12)
+    {
+        axis = previous/mag(previous);
+    }
+    else
+    {
+        return theta;
+    }
+
+    // |axis (phi + 2 pi k) - previous| is least for the k nearest to
+    // ((axis & previous) - phi)/(2 pi)
+    const scalar k = std::round(((axis & previous) - phi)/twoPi);
+    return (phi + twoPi*k)*axis;
 }
 
 

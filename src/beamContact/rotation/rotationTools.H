@@ -65,6 +65,12 @@ tensor exp(const vector& v);
 //- Principal rotation vector of R: exp(log(R)) == R, |log(R)| <= pi
 vector log(const tensor& R);
 
+//- The rotation vector of the same rotation as theta that is nearest to
+//- previous: theta/|theta| (|theta| + 2 pi k) with the best integer k (the
+//- axis of previous if theta is the identity). Keeps a rotation vector
+//- continuous in time beyond pi.
+vector unwrap(const vector& theta, const vector& previous);
+
 //- Left Jacobian of the exponential map
 tensor leftJacobian(const vector& v);
 

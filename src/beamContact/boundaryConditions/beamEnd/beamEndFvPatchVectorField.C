@@ -54,7 +54,10 @@ void Foam::beamEndFvPatchVectorField::checkFieldFile
             << exit(FatalError);
     }
 
+    // The header sets the stream format (ascii or binary)
     IFstream is(path);
+    IOobject header(io);
+    header.readHeader(is);
     const dictionary fieldDict(is);
     const dictionary& bf = fieldDict.subDict("boundaryField");
     const wordList valid(validTypes(io.name()));
