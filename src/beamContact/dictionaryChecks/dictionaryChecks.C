@@ -24,12 +24,15 @@ const Foam::dictionary& Foam::dictionaryChecks::checkKeywords
 {
     for (const entry& e : dict)
     {
-        if (!valid.found(e.keyword()))
+        // Keywords starting with '_' are the user's, e.g. variables for
+        // $-expansion elsewhere in the file
+        if (!valid.found(e.keyword()) && e.keyword()[0] != '_')
         {
             FatalIOErrorInFunction(dict)
                 << "Unknown keyword '" << e.keyword() << "' in dictionary "
                 << dict.name() << nl
-                << "Valid keywords are " << valid << nl
+                << "Valid keywords are " << valid
+                << " (and any starting with '_', free for variables)" << nl
                 << exit(FatalIOError);
         }
     }
