@@ -208,7 +208,8 @@ Foam::beam::beam
     Lambda_(nCells_),
     faces_(nCells_ + 1),
     endW_(),
-    endTheta_()
+    endTheta_(),
+    endWarned_(false)
 {
     for (label e = 0; e < 2; ++e)
     {

@@ -142,6 +142,9 @@ private:
         FixedList<const beamEndFvPatchVectorField*, 2> endW_;
         FixedList<const beamEndFvPatchVectorField*, 2> endTheta_;
 
+        //- Has a non-converged end rotation been reported?
+        bool endWarned_;
+
 
     // Private Member Functions
 

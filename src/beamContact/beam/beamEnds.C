@@ -63,20 +63,40 @@ void Foam::beam::updateEnd(const label e, const scalar t)
     }
     else
     {
+        // Solve g(phi) = phi - Lf (K0 + C_M^-1 Lambda_b(phi)^T m_b) = 0 by
+        // Newton: dg/dphi = I - sigma Q Lambda_C J(sigma phi)
         const vector mb = sigma*bcTheta.function(t);
         vector phi = Lf*K0_[fi];
-        for (label iter = 0; iter < 100; ++iter)
+        scalar residual = GREAT;
+        for (label iter = 0; iter < 50; ++iter)
         {
             b.Lambda = LambdaC & rotation::exp(sigma*phi);
-            const vector phiNew = Lf*(K0_[fi] + (CMinv & (b.Lambda.T() & mb)));
-            const scalar change = mag(phiNew - phi);
-            phi = phiNew;
-            if (change < 1e-15*(1 + mag(phi)))
+            const vector g =
+                phi - Lf*(K0_[fi] + (CMinv & (b.Lambda.T() & mb)));
+            const tensor Q = Lf*(CMinv & b.Lambda.T() & spin(mb));
+            const tensor dg =
+                tensor::I
+              - sigma*(Q & LambdaC & rotation::leftJacobian(sigma*phi));
+            const vector dphi = -(inv(dg) & g);
+            phi += dphi;
+            residual = mag(g);
+            if (mag(dphi) < 1e-15*(1 + mag(phi)))
             {
                 break;
             }
         }
         b.Lambda = LambdaC & rotation::exp(sigma*phi);
+
+        if (!(residual < 1e-10*(1 + mag(phi))) && !endWarned_)
+        {
+            endWarned_ = true;
+            WarningInFunction
+                << "The rotation of the " << (e == 0 ? "start" : "end")
+                << " node of beam " << name_ << " under its end moment did"
+                << " not converge (residual " << residual << ", half-cell"
+                << " rotation " << mag(phi) << " rad) at time " << t
+                << ": refine the mesh near that end" << endl;
+        }
 
         // dpsi_b = dpsi_C + sigma Lambda_C J(sigma phi) dphi,
         // dphi = Q dpsi_b
