@@ -23,7 +23,10 @@ Cases (roll-up tutorial, every regular step takes 5 Newton iterations):
               its first step fails; 0.35 stays byte for byte unchanged and
               nothing else is written.
   firstStep:  maxIterations 2: the very first step fails; nothing but 0/
-              exists afterwards and 0/ is unchanged."""
+              exists afterwards and 0/ is unchanged.
+  unsupported: the clamp's translation left free (rigid-body motion): the
+              linear system is singular; the run must say so (not "did
+              not converge"), exit 1 and write nothing."""
 
 import hashlib
 import math
@@ -227,4 +230,29 @@ dirs = times(case)
 check(dirs == ["0"] and digest(os.path.join(case, "0")) == zero,
       "firstStep: time directories %s (expected 0 only); 0/ byte for byte"
       " unchanged (md5 %s)" % (" ".join(dirs), zero))
+
+
+# * * * * * * * * * * * * * * * * unsupported * * * * * * * * * * * * * * * //
+
+case = bc.prepare("beams/rollUp", "nonConvergence_unsupported")
+w = os.path.join(case, "0", "W")
+with open(w) as f:
+    text = f.read()
+free = re.sub(r"(cantilever_start\s*\{)[^}]*\}", r"\1 type free; }", text)
+with open(w, "w") as f:
+    f.write(free)
+bc.run(case, apps=("beamMesh",))
+zero = digest(os.path.join(case, "0"))
+rc, log = solve(case)
+msg = " ".join(log.split())
+m = re.search(r"Singular linear system at time 0\.025.*?motion.*?\?", msg)
+check(free != text and m is not None
+      and "did not converge" not in msg,
+      "unsupported: message: %s" % (m.group(0) if m else msg[-200:]))
+crash = re.search(r"sigFpe|sigSegv|Segmentation|printStack", log)
+dirs = times(case)
+check(rc == 1 and crash is None and dirs == ["0"]
+      and digest(os.path.join(case, "0")) == zero,
+      "unsupported: exit status %d (expected 1, no signal), time"
+      " directories %s (expected 0 only, unchanged)" % (rc, " ".join(dirs)))
 check.done()

@@ -60,6 +60,7 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     iterations_(0),
     residual_(0),
     correction_(0),
+    singular_(false),
     timer_(),
     assemblyTime_(0),
     solveTime_(0)
@@ -78,6 +79,7 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
 
 bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
 {
+    singular_ = false;
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
@@ -89,6 +91,7 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
         solveTime_ += timer_.timeIncrement();
         if (!solved)
         {
+            singular_ = true;
             WarningInFunction
                 << "Singular or non-finite linear system at time " << t
                 << ", Newton iteration " << iterations_

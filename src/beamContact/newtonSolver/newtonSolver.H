@@ -86,6 +86,9 @@ class newtonSolver
         scalar residual_;
         scalar correction_;
 
+        //- Did the last solve stop at a singular linear system?
+        bool singular_;
+
         //- Wall-clock seconds spent in assembly and in the linear solver
         clockTime timer_;
         scalar assemblyTime_;
@@ -128,6 +131,13 @@ public:
         scalar correction() const
         {
             return correction_;
+        }
+
+        //- Did the last solve stop at a singular linear system (at
+        //- iteration iterations())?
+        bool singular() const
+        {
+            return singular_;
         }
 
         //- Wall-clock seconds spent so far in assembly (residual, tangent
