@@ -16,164 +16,17 @@ Description
       - objectivity: a rigid motion r -> Q r + c, Lambda -> Q Lambda of
         both nodes leaves Gamma and K unchanged and maps n, m, Lambda, r'
         to Q n, Q m, Q Lambda, Q r' (and the Jacobian blocks to Q J Q^T);
-        a naive interpolation of rotation vectors is shown not to be;
-      - the Jacobian blocks dn, dm, drxn against central finite
-        differences with the perturbations w <- w + dw and
-        Lambda <- exp(spin(dpsi)) & Lambda.
+        a naive interpolation of rotation vectors is shown not to be.
+    The Jacobian is tested in testBeamFaceJacobian.C.
 
 \*---------------------------------------------------------------------------*/
 
-#include "beamFace.H"
-#include "rotationTools.H"
-#include "testTools.H"
+#include "beamFaceTestTools.H"
 
 #include <catch2/catch.hpp>
 
 using namespace Foam;
 using namespace Foam::unitTest;
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- A face: section stiffnesses, geometry and reference strains
-struct faceSetup
-{
-    scalar Lf;
-    scalar gamma;
-    vector CN;
-    vector CM;
-    vector Gamma0;
-    vector K0;
-};
-
-//- Nodal state of a face: positions and rotations of L and R
-struct faceState
-{
-    vector rL;
-    tensor LambdaL;
-    vector rR;
-    tensor LambdaR;
-};
-
-//- Evaluate a face at a state
-beamFace evaluate(const faceSetup& s, const faceState& x, const bool jac)
-{
-    beamFace f;
-    f.evaluate
-    (
-        x.rL, x.LambdaL, x.rR, x.LambdaR,
-        s.Lf, s.gamma, s.Gamma0, s.K0, s.CN, s.CM, jac
-    );
-    return f;
-}
-
-//- Stiffnesses and a curved, twisted, sheared reference configuration
-faceSetup randomSetup(Random& rnd, const scalar gamma)
-{
-    faceSetup s;
-    s.Lf = 0.4;
-    s.gamma = gamma;
-    s.CN = vector(1000, 400, 300);    // EA, GA_2, GA_3
-    s.CM = vector(5, 3, 2);           // GJ, EI_2, EI_3
-
-    const tensor LambdaL0(randomRotation(rnd));
-    const tensor LambdaR0
-    (
-        LambdaL0 & rotation::exp(s.Lf*randomVector(rnd, 0.5))
-    );
-    const vector rL0(randomVector(rnd, 1));
-    const vector rR0
-    (
-        rL0 + s.Lf*(LambdaL0 & (vector(1, 0, 0) + randomVector(rnd, 0.05)))
-    );
-    beamFace::referenceStrains
-    (
-        rL0, LambdaL0, rR0, LambdaR0, s.Lf, s.gamma, s.Gamma0, s.K0
-    );
-    return s;
-}
-
-//- Random strongly deformed state: random rotations, relative rotation
-//  of angle relAngle about a random axis, stretched/sheared chord
-faceState randomState(Random& rnd, const faceSetup& s, const scalar relAngle)
-{
-    faceState x;
-    x.LambdaL = randomRotation(rnd);
-    const vector theta(relAngle*randomUnitVector(rnd));
-    x.LambdaR = x.LambdaL & rotation::exp(theta);
-    x.rL = randomVector(rnd, 2);
-    x.rR =
-        x.rL
-      + s.Lf
-       *(
-            (x.LambdaL & rotation::exp(0.5*theta))
-          & (vector(1.05, 0, 0) + randomVector(rnd, 0.1))
-        );
-    return x;
-}
-
-//- Rigid motion of a state
-faceState moved(const faceState& x, const tensor& Q, const vector& c)
-{
-    faceState y;
-    y.rL = (Q & x.rL) + c;
-    y.rR = (Q & x.rR) + c;
-    y.LambdaL = Q & x.LambdaL;
-    y.LambdaR = Q & x.LambdaR;
-    return y;
-}
-
-//- Largest entry of a set of blocks
-scalar maxAbs(const FixedList<tensor, 4>& J)
-{
-    scalar m = 0;
-    for (const tensor& T : J)
-    {
-        m = Foam::max(m, unitTest::maxAbs(T));
-    }
-    return m;
-}
-
-//- Largest entry difference of two sets of blocks
-scalar maxDiff(const FixedList<tensor, 4>& A, const FixedList<tensor, 4>& B)
-{
-    scalar m = 0;
-    forAll(A, k)
-    {
-        m = Foam::max(m, unitTest::maxAbs(A[k] - B[k]));
-    }
-    return m;
-}
-
-//- Perturb unknown k (beamFace::unknown) of a state by the vector d
-faceState perturbed(const faceState& x, const label k, const vector& d)
-{
-    faceState y(x);
-    switch (k)
-    {
-        case beamFace::wL:   y.rL += d; break;
-        case beamFace::psiL: y.LambdaL = rotation::exp(d) & x.LambdaL; break;
-        case beamFace::wR:   y.rR += d; break;
-        case beamFace::psiR: y.LambdaR = rotation::exp(d) & x.LambdaR; break;
-    }
-    return y;
-}
-
-//- Set column j of T to c
-void setColumn(tensor& T, const direction j, const vector& c)
-{
-    for (direction i = 0; i < 3; ++i)
-    {
-        T.component(3*i + j) = c.component(i);
-    }
-}
-
-const scalar gammas[] = {0.0, 0.3, 0.5, 1.0};
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * * * * * Tests * * * * * * * * * * * * * * * * * //
 
@@ -402,67 +255,6 @@ TEST_CASE("beamFace is objective", "[beamFace]")
     // times the tolerance of the objectivity checks)
     INFO("naive interpolation: max relative change of strain " << naiveMax);
     CHECK(naiveMax > 1e-2);
-}
-
-
-TEST_CASE("beamFace Jacobian matches finite differences", "[beamFace]")
-{
-    // Central differences with h = 1e-6 (positions are O(1), Lf = 0.4):
-    // truncation ~h^2 = 1e-12 relative, round-off ~eps/h = 2e-10 relative
-    // to the largest entry of each quantity's blocks. Tolerance 1e-6 (as
-    // for the assembled tangent, tests/tangentCheck): a missing or wrong
-    // term (e.g. the geometric -spin(n), or J instead of J^-1) is O(1e-2)
-    // relative or more at this strongly deformed state.
-    const scalar h = 1e-6;
-    const scalar tol = 1e-6;
-    Random rnd(23);
-
-    for (const scalar gamma : gammas)
-    {
-        for (label i = 0; i < 5; ++i)
-        {
-            const faceSetup s(randomSetup(rnd, gamma));
-            // relative rotation of about 1 rad
-            const faceState x
-            (
-                randomState(rnd, s, rnd.position<scalar>(0.9, 1.1))
-            );
-            const beamFace f(evaluate(s, x, true));
-
-            FixedList<tensor, 4> dnFd, dmFd, drxnFd;
-            for (label k = 0; k < 4; ++k)
-            {
-                for (direction j = 0; j < 3; ++j)
-                {
-                    vector d(Zero);
-                    d.component(j) = h;
-                    const beamFace fp(evaluate(s, perturbed(x, k, d), false));
-                    const beamFace fm(evaluate(s, perturbed(x, k, -d), false));
-
-                    setColumn(dnFd[k], j, (fp.n - fm.n)/(2*h));
-                    setColumn(dmFd[k], j, (fp.m - fm.m)/(2*h));
-                    setColumn
-                    (
-                        drxnFd[k], j,
-                        ((fp.dr ^ fp.n) - (fm.dr ^ fm.n))/(2*h)
-                    );
-                }
-            }
-
-            const scalar en = maxDiff(f.dn, dnFd)/maxAbs(f.dn);
-            const scalar em = maxDiff(f.dm, dmFd)/maxAbs(f.dm);
-            const scalar erxn = maxDiff(f.drxn, drxnFd)/maxAbs(f.drxn);
-            INFO
-            (
-                "gamma = " << gamma << ", sample " << i
-             << ": relative differences dn " << en << ", dm " << em
-             << ", drxn " << erxn
-            );
-            CHECK(en < tol);
-            CHECK(em < tol);
-            CHECK(erxn < tol);
-        }
-    }
 }
 
 
