@@ -2,19 +2,23 @@
 # Consistent tangent: the assembled Jacobian equals a central finite-
 # difference Jacobian of the assembled residual (relative difference
 # < 1e-6) at a random strongly deformed state (displacements up to 0.1 L/10,
-# rotations up to 0.5 rad per cell on top of the loaded state) of the
-# curved 45-degree bend with its tip load, and of the roll-up cantilever
-# with its end moment (dead-moment end reconstruction).
+# rotations up to 0.5 rad per cell) under the full load (t = endTime) of
+# the curved 45-degree bend with its dead tip force, of the roll-up
+# cantilever with its end moment (dead-moment end reconstruction) and of
+# the cantilever with its follower tip force (load stiffness).
+# Cases in $BEAMCONTACT_RUN (default tests/run)/tangent_<case>.
+run="${BEAMCONTACT_RUN:-$(cd "$(dirname "$0")/../.." && pwd)/tests/run}"
+case "$run" in /*) ;; *) run="$PWD/$run" ;; esac
 cd "$(dirname "$0")/../.." || exit 1
 source bin/tutorialFunctions
 status=0
-for c in arcCantilever rollUp
+for c in arcCantilever rollUp followerLoad
 do
-    dir=tests/run/tangent_$c
+    dir=$run/tangent_$c
     rm -rf "$dir" && mkdir -p "$dir"
     cp -r tutorials/beams/$c/{0,constant,system} "$dir"
     rm -rf "$dir/constant/polyMesh"
-    (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL beamMesh $c"; status=1; continue; }
+    (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL  $c: beamMesh failed (see $dir/log.beamMesh)"; status=1; continue; }
     scale=1
     [ $c = rollUp ] && scale=0.1
     if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation 0.5 2>&1)
