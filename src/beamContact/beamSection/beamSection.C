@@ -96,11 +96,11 @@ Foam::beamSection::beamSection
     else
     {
         const scalar nu = materialDict.get<scalar>("nu");
-        if (nu <= -1 || nu >= 0.5)
+        if (nu <= -1 || nu > 0.5)
         {
             FatalIOErrorInFunction(materialDict)
                 << "Entry 'nu' in dictionary " << materialDict.name()
-                << " must lie in (-1, 0.5), found " << nu << nl
+                << " must lie in (-1, 0.5], found " << nu << nl
                 << exit(FatalIOError);
         }
         G = E/(2*(1 + nu));

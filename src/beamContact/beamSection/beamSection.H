@@ -35,7 +35,7 @@ Usage
     \table
         Property   | Description                           | Required | Default
         E          | Young's modulus > 0 (Pa)              | yes      |
-        nu         | Poisson's ratio (-1 < nu < 0.5)       | one of nu, G |
+        nu         | Poisson's ratio (-1 < nu <= 0.5)      | one of nu, G |
         G          | shear modulus > 0 (Pa)                | one of nu, G |
     \endtable
 
