@@ -39,7 +39,7 @@ Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
             dict,
             {
                 "type", "centre", "radius", "normal", "referenceDirection",
-                "startAngle", "endAngle"
+                "startAngle", "endAngle", "sectionAngle"
             }
         ).get<vector>("centre")
     ),
@@ -48,7 +48,8 @@ Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
     e1_(dictionaryChecks::getDirection(dict, "referenceDirection")),
     e2_(Zero),
     phi0_(degToRad(dict.get<scalar>("startAngle"))),
-    sweep_(degToRad(dict.get<scalar>("endAngle")) - phi0_)
+    sweep_(degToRad(dict.get<scalar>("endAngle")) - phi0_),
+    sectionAngle_(degToRad(dict.getOrDefault<scalar>("sectionAngle", 0)))
 {
     e1_ -= (e1_ & n_)*n_;
     if (mag(e1_) < 1e-8)
@@ -83,8 +84,12 @@ Foam::tensor Foam::beamCentrelines::circularArc::triad(const scalar s) const
     const scalar phi = angle(s);
     const scalar sense = sign(sweep_);
     const vector t = sense*(-::sin(phi)*e1_ + ::cos(phi)*e2_);
-    const vector d3 = sense*n_;
-    const vector d2 = d3 ^ t;
+    const vector n3 = sense*n_;
+    const vector n2 = n3 ^ t;
+    const scalar c = ::cos(sectionAngle_);
+    const scalar sn = ::sin(sectionAngle_);
+    const vector d2 = c*n2 + sn*n3;
+    const vector d3 = c*n3 - sn*n2;
     return tensor(t, d2, d3).T();
 }
 

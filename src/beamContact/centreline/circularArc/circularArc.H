@@ -16,9 +16,9 @@ Description
 
         r0(phi) = centre + radius*(cos(phi) e1 + sin(phi) e2),  e2 = n ^ e1
 
-    from startAngle to endAngle (degrees, either sense). The cross-section
-    axis d3 is the plane normal n (so in-plane bending is about d3) and
-    d2 = d3 ^ t.
+    from startAngle to endAngle (degrees, either sense). By default the
+    cross-section axis d3 is the plane normal n (so in-plane bending is
+    about d3) and d2 = d3 ^ t; sectionAngle turns both about the tangent t.
 
 Usage
     \table
@@ -30,6 +30,7 @@ Usage
         referenceDirection | in-plane direction e1 of angle 0 | yes    |
         startAngle     | angle of the start point (deg)     | yes      |
         endAngle       | angle of the end point (deg)       | yes      |
+        sectionAngle   | rotation of d2, d3 about t (deg)   | no       | 0
     \endtable
 
     Example (quarter circle in the x-y plane from (R 0 0) to (0 R 0)):
@@ -82,6 +83,9 @@ class circularArc
         //- Start angle and signed sweep (rad)
         scalar phi0_;
         scalar sweep_;
+
+        //- Rotation of the cross-section axes about the tangent (rad)
+        scalar sectionAngle_;
 
 
     // Private Member Functions
