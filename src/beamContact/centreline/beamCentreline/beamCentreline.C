@@ -26,9 +26,10 @@ namespace Foam
 Foam::tensor Foam::beamCentreline::triad(const vector& t, const vector& d2Hint)
 {
     vector d2 = d2Hint - (d2Hint & t)*t;
-    if (mag(d2) < 1e-8)
+    if (mag(d2) <= 1e-8*mag(d2Hint) || mag(d2Hint) < VSMALL)
     {
-        // Hint parallel to the tangent: use the global axis least aligned
+        // No hint, or one parallel to the tangent: the global axis least
+        // aligned with it
         const vector a = cmptMag(t);
         const vector e =
             (a.x() <= a.y() && a.x() <= a.z()) ? vector(1, 0, 0)

@@ -53,13 +53,14 @@ Foam::beamCentrelines::straightLine::straightLine(const dictionary& dict)
     if (dict.found("orientation"))
     {
         const vector d2 = dict.get<vector>("orientation");
-        if (mag(d2 - (d2 & direction_)*direction_) < 1e-8*mag(d2))
+        if (mag(d2 - (d2 & direction_)*direction_) <= 1e-8*mag(d2))
         {
             FatalIOErrorInFunction(dict)
                 << "Entry 'orientation' " << d2 << " in dictionary "
-                << dict.name() << " is (nearly) parallel to 'direction' "
-                << direction_ << ": it must give the cross-section axis d2,"
-                << " across the beam" << nl << exit(FatalIOError);
+                << dict.name() << " is zero or (nearly) parallel to"
+                << " 'direction' " << direction_ << ": it must give the"
+                << " cross-section axis d2, across the beam" << nl
+                << exit(FatalIOError);
         }
     }
 }
