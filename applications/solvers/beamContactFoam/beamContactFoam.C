@@ -30,6 +30,38 @@ Description
 #include "beamModel.H"
 #include "newtonSolver.H"
 #include "clockTime.H"
+#include "dictionaryChecks.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Pseudo-time is the load parameter: deltaT must be positive and step
+//- from the start time exactly onto endTime, or the full load is missed
+void checkLoadSteps(const Foam::Time& runTime)
+{
+    using namespace Foam;
+
+    const scalar dt = runTime.deltaTValue();
+    const scalar span = runTime.endTime().value() - runTime.value();
+    const scalar steps = span/dt;
+
+    if (!(dt > 0) || std::abs(steps - std::round(steps)) > 1e-6*(1 + steps))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'deltaT' " << dt << " in dictionary "
+            << runTime.controlDict().name() << " must be positive and"
+            << " divide endTime - startTime = " << span << " (from time "
+            << runTime.timeName() << ") into whole load steps" << nl
+            << exit(FatalIOError);
+    }
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,8 +79,13 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
+    checkLoadSteps(runTime);
+
     beamModel beams(mesh);
-    newtonSolver newton(mesh.solutionDict().subDict("newton"));
+    newtonSolver newton
+    (
+        dictionaryChecks::subDict(mesh.solutionDict(), "newton")
+    );
 
     clockTime outputTimer;
     scalar outputTime = 0;
@@ -109,14 +146,19 @@ int main(int argc, char *argv[])
         beams.writeEnds();
         newton.writeLog(runTime);
 
-        // Fields for writing, and for function objects at every step
-        if (runTime.writeTime() || runTime.functionObjects().size())
+        // Fields for writing, and for function objects at every step; the
+        // last step is always written
+        const bool last =
+            runTime.value()
+         > runTime.endTime().value() - 0.5*runTime.deltaTValue();
+        const bool write = runTime.writeTime() || last;
+        if (write || runTime.functionObjects().size())
         {
             beams.updateFields();
         }
-        if (runTime.writeTime())
+        if (write)
         {
-            runTime.write();
+            runTime.writeNow();
             beams.writePoints();
         }
         outputTime += outputTimer.timeIncrement();

@@ -196,8 +196,15 @@ Foam::beam::beam
             "nCells"
         )
     ),
-    centreline_(beamCentreline::New(dict.subDict("centreline"))),
-    section_(dict.subDict("crossSection"), dict.subDict("material")),
+    centreline_
+    (
+        beamCentreline::New(dictionaryChecks::subDict(dict, "centreline"))
+    ),
+    section_
+    (
+        dictionaryChecks::subDict(dict, "crossSection"),
+        dictionaryChecks::subDict(dict, "material")
+    ),
     lineLoad_(),
     dL_(0),
     r0_(nCells_),

@@ -37,8 +37,17 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    const dictionary& beamsDict = dict.subDict("beams");
-    const wordList names(beamsDict.toc());
+    const dictionary& beamsDict = dictionaryChecks::subDict(dict, "beams");
+
+    // Every entry is a beam, except '_' variables
+    DynamicList<word> names;
+    for (const entry& e : beamsDict)
+    {
+        if (e.keyword()[0] != '_')
+        {
+            names.append(e.keyword());
+        }
+    }
     if (names.empty())
     {
         FatalIOErrorInFunction(beamsDict)
@@ -49,7 +58,16 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     setSize(names.size());
     forAll(names, bi)
     {
-        set(bi, new beam(names[bi], beamsDict.subDict(names[bi]), nCells_));
+        set
+        (
+            bi,
+            new beam
+            (
+                names[bi],
+                dictionaryChecks::subDict(beamsDict, names[bi]),
+                nCells_
+            )
+        );
         nCells_ += operator[](bi).nCells();
     }
 }

@@ -40,6 +40,25 @@ const Foam::dictionary& Foam::dictionaryChecks::checkKeywords
 }
 
 
+const Foam::dictionary& Foam::dictionaryChecks::subDict
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (!eptr || !eptr->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << (eptr ? "Entry '" : "Missing entry '") << key
+            << "' in dictionary " << dict.name() << ": expected a"
+            << " sub-dictionary " << key << " { ... }" << nl
+            << exit(FatalIOError);
+    }
+    return eptr->dict();
+}
+
+
 Foam::scalar Foam::dictionaryChecks::getPositive
 (
     const dictionary& dict,

@@ -44,6 +44,10 @@ const dictionary& checkKeywords
     const wordList& valid
 );
 
+//- The sub-dictionary key of dict; FatalIOError if it is missing or is
+//- not a dictionary
+const dictionary& subDict(const dictionary& dict, const word& key);
+
 //- Read a scalar that must be > 0
 scalar getPositive(const dictionary& dict, const word& key);
 

@@ -78,6 +78,22 @@ void Foam::beamEndFvPatchVectorField::checkFieldFile
                 << exit(FatalIOError);
         }
         const word type(e.dict().get<word>("type"));
+        const label patchi = mesh.boundaryMesh().findPatchID(e.keyword());
+        if
+        (
+            patchi >= 0
+         && isA<wallPolyPatch>(mesh.boundaryMesh()[patchi])
+         && type != "free"
+        )
+        {
+            FatalIOErrorInFunction(e.dict())
+                << "Condition '" << type << "' for entry 'type' of the"
+                << " lateral surface patch " << e.keyword() << " in "
+                << e.dict().name() << ": end conditions act on the end"
+                << " patches only" << nl
+                << "Valid type for " << e.keyword() << ": free" << nl
+                << exit(FatalIOError);
+        }
         if (!valid.found(type))
         {
             FatalIOErrorInFunction(e.dict())
