@@ -216,7 +216,8 @@ Foam::beam::beam
     faces_(nCells_ + 1),
     endW_(),
     endTheta_(),
-    endWarned_(false)
+    endWarned_(false),
+    endsConverged_(true)
 {
     for (label e = 0; e < 2; ++e)
     {
@@ -269,6 +270,7 @@ void Foam::beam::assemble
     const bool jac
 )
 {
+    endsConverged_ = true;
     updateEnd(0, t);
     updateEnd(1, t);
 

@@ -145,6 +145,9 @@ private:
         //- Has a non-converged end rotation been reported?
         bool endWarned_;
 
+        //- Did the end rotations of the last evaluation converge?
+        bool endsConverged_;
+
 
     // Private Member Functions
 
@@ -176,6 +179,14 @@ public:
     // Member Functions
 
         // Access
+
+            //- Did the end-node rotations of the last evaluation
+            //- converge? (A state whose end moments are not met cannot
+            //- be a converged Newton state)
+            bool endsConverged() const
+            {
+                return endsConverged_;
+            }
 
             const word& name() const
             {

@@ -87,7 +87,11 @@ void Foam::beam::updateEnd(const label e, const scalar t)
         }
         b.Lambda = LambdaC & rotation::exp(sigma*phi);
 
-        if (!(residual < 1e-10*(1 + mag(phi))) && !endWarned_)
+        if (!(residual < 1e-10*(1 + mag(phi))))
+        {
+            endsConverged_ = false;
+        }
+        if (!endsConverged_ && !endWarned_)
         {
             endWarned_ = true;
             WarningInFunction
@@ -95,7 +99,9 @@ void Foam::beam::updateEnd(const label e, const scalar t)
                 << " node of beam " << name_ << " under its end moment did"
                 << " not converge (residual " << residual << ", half-cell"
                 << " rotation " << mag(phi) << " rad) at time " << t
-                << ": refine the mesh near that end" << endl;
+                << ": the Newton step cannot converge while it does not;"
+                << " refine the mesh near that end or take smaller steps"
+                << endl;
         }
 
         // dpsi_b = dpsi_C + sigma Lambda_C J(sigma phi) dphi,

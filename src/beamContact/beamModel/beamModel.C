@@ -194,6 +194,19 @@ Foam::beamSystem& Foam::beamModel::assemble(const scalar t, const bool jac)
 }
 
 
+bool Foam::beamModel::endsConverged() const
+{
+    for (const beam& b : beams_)
+    {
+        if (!b.endsConverged())
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
 void Foam::beamModel::correct
 (
     const UList<vector>& dw,

@@ -124,6 +124,9 @@ public:
         //- Assemble residual and (if jac) Jacobian at time t
         beamSystem& assemble(const scalar t, const bool jac = true);
 
+        //- Did every end-node rotation of the last assembly converge?
+        bool endsConverged() const;
+
         //- Apply the corrections of a Newton iteration
         void correct(const UList<vector>& dw, const UList<vector>& dpsi);
 

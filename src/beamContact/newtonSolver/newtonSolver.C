@@ -119,10 +119,14 @@ bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
          && correction_ < correctionTolerance_
         )
         {
-            // End nodes and face resultants of the corrected state
+            // End nodes and face resultants of the corrected state; not
+            // converged while an end rotation under its moment is not
             model.assemble(t, false);
             assemblyTime_ += timer_.timeIncrement();
-            return true;
+            if (model.endsConverged())
+            {
+                return true;
+            }
         }
     }
     iterations_ = maxIterations_;

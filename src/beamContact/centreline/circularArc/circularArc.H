@@ -17,8 +17,9 @@ Description
         r0(phi) = centre + radius*(cos(phi) e1 + sin(phi) e2),  e2 = n ^ e1
 
     from startAngle to endAngle (degrees, either sense). By default the
-    cross-section axis d3 is the plane normal n (so in-plane bending is
-    about d3) and d2 = d3 ^ t; sectionAngle turns both about the tangent t.
+    cross-section axis d3 is the plane normal in the sense of the sweep
+    (n, or -n when endAngle < startAngle; in-plane bending is about d3) and
+    d2 = d3 ^ t; sectionAngle turns both about the tangent t.
 
 Usage
     \table
