@@ -24,6 +24,19 @@ Description
     of system/fvSolution. A step that does not converge writes the last
     converged state and stops with a non-zero exit status.
 
+Usage
+    \b beamContactFoam [OPTION]
+
+    Options: the standard ones (-case \<dir\>, -help, ...). Run beamMesh
+    first. system/controlDict: startFrom/startTime (restart from any
+    written time), endTime, deltaT (> 0, whole load steps from the start
+    time to endTime), writeControl/writeInterval (the last step is always
+    written), writeFormat, writePrecision (12 for exact restarts), and the
+    libs entry for foamToVTK. The newton dictionary: newtonSolver.H.
+    Output per written time: W, Theta, beamForce, beamMoment and
+    polyMesh/points; per step: postProcessing/<startTime>/beamEnds.dat and
+    newton.dat.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"

@@ -22,6 +22,14 @@ Description
     beam and the end patches <beam>_start and <beam>_end; the lateral faces
     of all beams form the wall patch 'surface'.
 
+Usage
+    \b beamMesh [OPTION]
+
+    Options: the standard ones (-case \<dir\>, -help, ...). Input: the
+    dictionary constant/beamProperties (README.md and beamCollection.H,
+    beam.H, beamSection.H and the centreline types list its entries).
+    Output: constant/polyMesh, replacing an existing one.
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"

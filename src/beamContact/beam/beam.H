@@ -39,6 +39,8 @@ Usage
         material     | material (beamSection)              | yes      |
         lineLoad     | dead distributed load (N/m),        | no       | none
                      | Function1 of time                   |          |
+        lineLoadCoeffs | its coefficients, if lineLoad is  | no       |
+                     | given in the dictionary form        |          |
     \endtable
 
 SourceFiles

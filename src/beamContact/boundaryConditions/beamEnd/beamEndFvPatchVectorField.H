@@ -23,7 +23,23 @@ Description
 
     Translational types (0/W): fixedDisplacement, deadForce, followerForce,
     free. Rotational types (0/Theta): fixedRotation, deadMoment, free.
-    The lateral \c surface patch takes \c free in both fields.
+    The lateral \c surface patch takes \c free in both fields (any other
+    type there is an error); its values are the cell values and are not
+    written.
+
+Usage
+    Entries common to all end conditions (each type adds its Function1
+    entry, see its own Usage table):
+    \table
+        Property     | Description                          | Required | Default
+        type         | condition type (above)               | yes      |
+        value        | end value of the last written state  | no       | cell
+                     | (written by the solver; read back on |          | value
+                     | restart)                             |          |
+        patchType    | OpenFOAM's patch-type override       | no       |
+        <entry>Coeffs| coefficients of a Function1 given in | no       |
+                     | the dictionary form                  |          |
+    \endtable
 
 SourceFiles
     beamEndFvPatchVectorField.C
