@@ -1,7 +1,8 @@
 #!/bin/bash
 # Consistent tangent: the assembled Jacobian equals a central finite-
 # difference Jacobian of the assembled residual (relative difference
-# < 1e-6) at a random strongly deformed state (displacements up to 0.1 L/10,
+# < 1e-6 in each kind of block, dn/dw, dn/dpsi, dm/dw, dm/dpsi, against
+# that kind's largest entry) at a random strongly deformed state (displacements up to 0.1 L/10,
 # rotations up to 0.5 rad per cell) under the full load (t = endTime) of
 # the curved 45-degree bend with its dead tip force, of the roll-up
 # cantilever with its end moment (dead-moment end reconstruction) and of
@@ -23,7 +24,8 @@ do
     [ $c = rollUp ] && scale=0.1
     if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation 0.5 2>&1)
     then
-        echo "ok    $c: $(echo "$out" | grep 'relative difference')"
+        blocks=$(echo "$out" | sed -n 's/^\(d[nm]\/d[a-z]*\):.*relative difference = \(.*\)/\1 \2/p' | tr '\n' ',' | sed 's/,$//; s/,/, /g')
+        echo "ok    $c: $(echo "$out" | grep 'largest relative difference') (per block kind, each against its own largest entry: $blocks)"
     else
         echo "FAIL  $c: $(echo "$out" | tail -3)"
         status=1

@@ -95,8 +95,13 @@ int main(int argc, char *argv[])
         }
     };
 
+    // Compared per kind of block (force or moment row, displacement or
+    // rotation column), each relative to its own largest entry, so that a
+    // small error in the soft moment rows is not hidden by the stiff
+    // force rows
+    const char* kinds[4] = {"dn/dw", "dn/dpsi", "dm/dw", "dm/dpsi"};
     scalarField Rp(n), Rm(n);
-    scalar maxJ = 0, maxDiff = 0;
+    FixedList<scalar, 4> maxJ(Zero), maxDiff(Zero);
     for (label col = 0; col < n; ++col)
     {
         const label c = col/6;
@@ -115,23 +120,30 @@ int main(int argc, char *argv[])
         }
         for (label row = 0; row < n; ++row)
         {
+            const label q = 2*((row%6) / 3) + k/3;
             const scalar fd = (Rp[row] - Rm[row])/(2*h);
-            maxJ = max(maxJ, mag(J(row, col)));
-            if (mag(J(row, col) - fd) > maxDiff)
+            maxJ[q] = max(maxJ[q], mag(J(row, col)));
+            if (mag(J(row, col) - fd) > maxDiff[q])
             {
-                maxDiff = mag(J(row, col) - fd);
+                maxDiff[q] = mag(J(row, col) - fd);
                 if (debug)
                 {
-                    Info<< row << ' ' << col << ' ' << J(row, col)
-                        << ' ' << fd << nl;
+                    Info<< kinds[q] << ' ' << row << ' ' << col << ' '
+                        << J(row, col) << ' ' << fd << nl;
                 }
             }
         }
     }
 
-    const scalar rel = maxDiff/maxJ;
-    Info<< "max|J| = " << maxJ << ", max|J - J_fd| = " << maxDiff
-        << ", relative difference = " << rel << nl;
+    scalar rel = 0;
+    for (label q = 0; q < 4; ++q)
+    {
+        const scalar r = maxJ[q] > 0 ? maxDiff[q]/maxJ[q] : maxDiff[q];
+        Info<< kinds[q] << ": max|J| = " << maxJ[q] << ", max|J - J_fd| = "
+            << maxDiff[q] << ", relative difference = " << r << nl;
+        rel = max(rel, r);
+    }
+    Info<< "largest relative difference = " << rel << nl;
 
     if (!(rel < tol))
     {
