@@ -357,4 +357,46 @@ order = math.log(errs[0]/errs[1])/math.log(2)
 check(order > 1.9, "clamped-guided: shear-force error 20 -> 40 cells %.3e ->"
       " %.3e, order %.3f (>= 1.9)" % (errs[0], errs[1], order))
 
+
+# * * * * * * * * * * * Prescribed clamp rotation (predictor) * * * * * * * //
+# The clamp of the cantilever (R/L = 1e-2, 9 cells) is turned about z by
+# ANG in ONE load step: the exact answer is the rigid rotation of the whole
+# beam (no strain: end displacement (R_z(ANG) - I) L e_x, no force or
+# moment). Without the Newton predictor (the change of a prescribed value
+# applied through the tangent of the converged state) the end face starts
+# the step with the whole rotation as shear strain: measured with this very
+# set-up before the predictor, 0.2 rad took 36 iterations and 0.4 rad did
+# not converge within 40. Limits: the end position to (1 + L) sqrt(N) |phi|
+# as above; reactions as the other cases; at most 15 iterations (with the
+# predictor 6 and 10 are measured; 15 still fails the behaviour before it).
+for ANG in (0.2, 0.4):
+    c = bc.prepare("beams/rollUp", "endConditions_clampTurn%g" % ANG,
+                   [("constant/beamProperties", "nCells", "9"),
+                    ("system/fvSolution", "maxIterations", "40"),
+                    ("system/controlDict", "deltaT", "1"),
+                    ("system/controlDict", "writeInterval", "1"),
+                    ("system/fvSolution", "residualTolerance", repr(RES)),
+                    ("system/fvSolution", "correctionTolerance", repr(COR))])
+    replace_patch(c, "Theta", "cantilever_start",
+                  "type fixedRotation; rotation table ((0 (0 0 0))"
+                  " (1 (0 0 %r)));" % ANG)
+    replace_patch(c, "W", "cantilever_end", "type free;")
+    replace_patch(c, "Theta", "cantilever_end", "type free;")
+    bc.run(c)
+    e = bc.ends(c)
+    tip = [x[-1] for x in vec(e, "end", "W")]
+    exact = (L0*(math.cos(ANG) - 1), L0*math.sin(ANG), 0.0)
+    dtip = math.dist(tip, exact)
+    lim = (1 + L0)*math.sqrt(9)*COR + 1e-11*L0
+    its = bc.newton(c)["iterations"]
+    nm = max(math.hypot(*[x[-1] for x in vec(e, "start", q)])
+             for q in ("n", "m"))
+    check(dtip < lim and nm < 2*math.sqrt(9)*(1 + L0)*RES + 1e-9
+          and max(its) <= 15,
+          "clamp turned by %g rad in one step (R/L = 1e-2): end at the rigid"
+          " rotation within %.2e m (limit %.1e m), clamp reactions %.1e"
+          " (limit %.1e), %d Newton iterations (limit 15)"
+          % (ANG, dtip, lim, nm, 2*math.sqrt(9)*(1 + L0)*RES + 1e-9,
+             max(its)))
+
 check.done()

@@ -113,7 +113,7 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl;
 
-        if (!newton.solve(beams, runTime.value()))
+        if (!newton.solve(beams, runTime.value(), lastTime))
         {
             const word failedTime(runTime.timeName());
             runTime.setTime(lastTime, lastIndex);

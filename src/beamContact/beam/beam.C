@@ -57,7 +57,8 @@ void Foam::beam::setReference()
     Lambda_ = Lambda0_;
     for (label e = 0; e < 2; ++e)
     {
-        end_[e] = endNode{r0End_[e], Lambda0End_[e], Zero, Zero, Zero};
+        end_[e] =
+            endNode{r0End_[e], Lambda0End_[e], Zero, Zero, Zero, Zero, Zero};
     }
 }
 
@@ -104,6 +105,26 @@ void Foam::beam::addFace
         }
     }
 
+    // Predictor: the change of prescribed end values, linearised with the
+    // face blocks of the end node (before they are folded into the cell)
+    vector dnPred(Zero), dmPred(Zero);
+    if (cellL < 0 || cellR < 0)
+    {
+        const bool startEnd = (cellL < 0);
+        const endNode& b = end_[startEnd ? 0 : 1];
+        const label w = startEnd ? beamFace::wL : beamFace::wR;
+        const label p = startEnd ? beamFace::psiL : beamFace::psiR;
+        const vector& dwb = b.dwPrescribed;
+        const vector& dpsib = b.dpsiPrescribed;
+        if (jac && (magSqr(dwb) > 0 || magSqr(dpsib) > 0))
+        {
+            dnPred = (f.dn[w] & dwb) + (f.dn[p] & dpsib);
+            dmPred = (f.dm[w] & dwb) + (f.dm[p] & dpsib);
+            const vector drxnPred = (f.drxn[w] & dwb) + (f.drxn[p] & dpsib);
+            dmPred = dmPred + h/(startEnd ? -1.0 : 1.0)*drxnPred;
+        }
+    }
+
     const label rows[2] = {cellL, cellR};
     const scalar signs[2] = {1, -1};
 
@@ -116,6 +137,7 @@ void Foam::beam::addFace
         }
         const scalar s = signs[ri];
         system.addResidual(row, s*f.n, s*f.m + h*rxn);
+        system.addResidual(row, s*dnPred, s*dmPred);
 
         if (!jac)
         {
@@ -267,12 +289,13 @@ void Foam::beam::assemble
 (
     const scalar t,
     beamSystem& system,
-    const bool jac
+    const bool jac,
+    const scalar tPrescribed
 )
 {
     endsConverged_ = true;
-    updateEnd(0, t);
-    updateEnd(1, t);
+    updateEnd(0, t, tPrescribed);
+    updateEnd(1, t, tPrescribed);
 
     evaluateFaces(&system, jac);
 

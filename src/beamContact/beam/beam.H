@@ -83,6 +83,10 @@ public:
 
         //- d(dw_b)/d(dw_C), d(dw_b)/d(dpsi_C), d(dpsi_b)/d(dpsi_C)
         tensor Gww, Gwpsi, Gpsipsi;
+
+        //- Predictor only: the change of the node from prescribed values
+        //- still to be applied (zero otherwise)
+        vector dwPrescribed, dpsiPrescribed;
     };
 
 
@@ -157,7 +161,14 @@ private:
         void setReference();
 
         //- Update the end node of end e (0, 1) at time t
-        void updateEnd(const label e, const scalar t);
+        //- End node at time t; prescribed values taken at tPrescribed,
+        //- their change from there to t kept in dw/dpsiPrescribed
+        void updateEnd
+        (
+            const label e,
+            const scalar t,
+            const scalar tPrescribed
+        );
 
         //- Evaluate all faces of the current state and, given a system,
         //- add their contributions to it
@@ -295,8 +306,18 @@ public:
         // Evaluation
 
             //- Evaluate the end nodes and faces at time t and add the
-            //- residual (and Jacobian) contributions to the system
-            void assemble(const scalar t, beamSystem& system, const bool jac);
+            //- residual (and Jacobian) contributions to the system. With
+            //- tPrescribed != t (Newton predictor, jac only) the prescribed
+            //- end values are those of tPrescribed and their change to t
+            //- enters the residual linearised: the step starts from the
+            //- tangent of the last converged state instead of a jump
+            void assemble
+            (
+                const scalar t,
+                beamSystem& system,
+                const bool jac,
+                const scalar tPrescribed
+            );
 
             //- Centres and triads of the nCells + 1 cross-sections
             //- (end nodes and inner faces) of the current state

@@ -31,7 +31,12 @@ void Foam::beam::setEnds
 }
 
 
-void Foam::beam::updateEnd(const label e, const scalar t)
+void Foam::beam::updateEnd
+(
+    const label e,
+    const scalar t,
+    const scalar tPrescribed
+)
 {
     using rotation::spin;
 
@@ -57,9 +62,17 @@ void Foam::beam::updateEnd(const label e, const scalar t)
     // Rotation: prescribed, or from the moment m_b = sigma*M:
     // phi = Lf (K0 + C_M^-1 Lambda_b^T m_b), Lambda_b = Lambda_C exp(sigma phi)
     tensor P(Zero);
+    b.dwPrescribed = Zero;
+    b.dpsiPrescribed = Zero;
     if (bcTheta.fixesValue())
     {
-        b.Lambda = rotation::exp(bcTheta.function(t)) & Lambda0End_[e];
+        const tensor R(rotation::exp(bcTheta.function(tPrescribed)));
+        b.Lambda = R & Lambda0End_[e];
+        if (tPrescribed != t)
+        {
+            b.dpsiPrescribed =
+                rotation::log(rotation::exp(bcTheta.function(t)) & R.T());
+        }
     }
     else
     {
@@ -119,9 +132,13 @@ void Foam::beam::updateEnd(const label e, const scalar t)
     // r' = Lambda_b (Gamma0 + C_N^-1 Lambda_b^T n_b), r_b = r_C + sigma Lf r'
     if (bcW.fixesValue())
     {
-        b.r = r0End_[e] + bcW.function(t);
+        b.r = r0End_[e] + bcW.function(tPrescribed);
         b.Gww = Zero;
         b.Gwpsi = Zero;
+        if (tPrescribed != t)
+        {
+            b.dwPrescribed = bcW.function(t) - bcW.function(tPrescribed);
+        }
     }
     else
     {
@@ -141,6 +158,9 @@ void Foam::beam::updateEnd(const label e, const scalar t)
         }
         b.Gww = tensor::I;
         b.Gwpsi = sigma*Lf*(Y & P);
+
+        // The end position follows a prescribed change of the end rotation
+        b.dwPrescribed = sigma*Lf*(Y & b.dpsiPrescribed);
     }
 }
 

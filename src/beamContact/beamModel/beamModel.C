@@ -183,12 +183,18 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::beamSystem& Foam::beamModel::assemble(const scalar t, const bool jac)
+Foam::beamSystem& Foam::beamModel::assemble
+(
+    const scalar t,
+    const bool jac,
+    const scalar tPrescribed
+)
 {
     system_.reset();
+    const scalar tp = (jac && tPrescribed != -GREAT) ? tPrescribed : t;
     for (beam& b : beams_)
     {
-        b.assemble(t, system_, jac);
+        b.assemble(t, system_, jac, tp);
     }
     return system_;
 }

@@ -122,7 +122,15 @@ public:
         }
 
         //- Assemble residual and (if jac) Jacobian at time t
-        beamSystem& assemble(const scalar t, const bool jac = true);
+        //- Residual and (if jac) Jacobian of all beams at time t; with
+        //- tPrescribed != t the Newton predictor from the state converged
+        //- at tPrescribed (beam::assemble)
+        beamSystem& assemble
+        (
+            const scalar t,
+            const bool jac = true,
+            const scalar tPrescribed = -GREAT
+        );
 
         //- Did every end-node rotation of the last assembly converge?
         bool endsConverged() const;

@@ -77,13 +77,19 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::newtonSolver::solve(beamModel& model, const scalar t)
+bool Foam::newtonSolver::solve
+(
+    beamModel& model,
+    const scalar t,
+    const scalar tPrevious
+)
 {
     singular_ = false;
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
-        beamSystem& system = model.assemble(t);
+        beamSystem& system =
+            model.assemble(t, true, iterations_ == 1 ? tPrevious : t);
         residual_ = system.residualNorm();
         assemblyTime_ += timer_.timeIncrement();
 

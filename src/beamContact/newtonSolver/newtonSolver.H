@@ -105,8 +105,10 @@ public:
 
     // Member Functions
 
-        //- Solve the step at time t; true if converged
-        bool solve(beamModel& model, const scalar t);
+        //- Solve the step from the state converged at tPrevious to time
+        //- t; true if converged. The first iteration is a predictor: it
+        //- applies the change of prescribed end values linearised
+        bool solve(beamModel& model, const scalar t, const scalar tPrevious);
 
         //- Append iterations, |R| and |phi| of the last solve to
         //- postProcessing/<startTime>/newton.dat
