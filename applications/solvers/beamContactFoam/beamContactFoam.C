@@ -127,24 +127,8 @@ int main(int argc, char *argv[])
                 beams.writePoints();
             }
 
-            if (newton.singular())
-            {
-                FatalErrorInFunction
-                    << "Singular linear system at time " << failedTime
-                    << ", Newton iteration " << newton.iterations()
-                    << " (|R| = " << newton.residual() << "). Is every"
-                    << " beam held against rigid-body motion (prescribed"
-                    << " displacement and rotation at an end)?" << nl;
-            }
-            else
-            {
-                FatalErrorInFunction
-                    << "Newton did not converge at time " << failedTime
-                    << " within " << newton.maxIterations()
-                    << " iterations (last |R| = " << newton.residual()
-                    << ", |phi| = " << newton.correction() << ")." << nl;
-            }
-            FatalError
+            FatalErrorInFunction
+                << newton.failure(failedTime).c_str() << nl
                 << (converged ? "Wrote" : "Nothing written: the start time"
                     " holds") << " the last converged state, time "
                 << runTime.timeName() << nl

@@ -107,8 +107,8 @@ void Foam::beam::addFace
 
     // Predictor: the change of prescribed end values, linearised with the
     // face blocks of the end node (before they are folded into the cell)
-    vector dnPred(Zero), dmPred(Zero);
-    if (cellL < 0 || cellR < 0)
+    vector dn0(Zero), dm0(Zero), drxn0(Zero);
+    if (jac && (cellL < 0 || cellR < 0))
     {
         const bool startEnd = (cellL < 0);
         const endNode& b = end_[startEnd ? 0 : 1];
@@ -116,13 +116,9 @@ void Foam::beam::addFace
         const label p = startEnd ? beamFace::psiL : beamFace::psiR;
         const vector& dwb = b.dwPrescribed;
         const vector& dpsib = b.dpsiPrescribed;
-        if (jac && (magSqr(dwb) > 0 || magSqr(dpsib) > 0))
-        {
-            dnPred = (f.dn[w] & dwb) + (f.dn[p] & dpsib);
-            dmPred = (f.dm[w] & dwb) + (f.dm[p] & dpsib);
-            const vector drxnPred = (f.drxn[w] & dwb) + (f.drxn[p] & dpsib);
-            dmPred = dmPred + h/(startEnd ? -1.0 : 1.0)*drxnPred;
-        }
+        dn0 = (f.dn[w] & dwb) + (f.dn[p] & dpsib);
+        dm0 = (f.dm[w] & dwb) + (f.dm[p] & dpsib);
+        drxn0 = (f.drxn[w] & dwb) + (f.drxn[p] & dpsib);
     }
 
     const label rows[2] = {cellL, cellR};
@@ -136,8 +132,12 @@ void Foam::beam::addFace
             continue;
         }
         const scalar s = signs[ri];
-        system.addResidual(row, s*f.n, s*f.m + h*rxn);
-        system.addResidual(row, s*dnPred, s*dmPred);
+        system.addResidual
+        (
+            row,
+            s*(f.n + dn0),
+            s*(f.m + dm0) + h*(rxn + drxn0)
+        );
 
         if (!jac)
         {

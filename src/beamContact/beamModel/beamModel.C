@@ -191,10 +191,9 @@ Foam::beamSystem& Foam::beamModel::assemble
 )
 {
     system_.reset();
-    const scalar tp = (jac && tPrescribed != -GREAT) ? tPrescribed : t;
     for (beam& b : beams_)
     {
-        b.assemble(t, system_, jac, tp);
+        b.assemble(t, system_, jac, tPrescribed);
     }
     return system_;
 }

@@ -122,14 +122,21 @@ public:
         }
 
         //- Assemble residual and (if jac) Jacobian at time t
-        //- Residual and (if jac) Jacobian of all beams at time t; with
-        //- tPrescribed != t the Newton predictor from the state converged
-        //- at tPrescribed (beam::assemble)
+        //- Residual and (if jac) Jacobian of all beams at time t
+        beamSystem& assemble(const scalar t, const bool jac = true)
+        {
+            return assemble(t, jac, t);
+        }
+
+        //- Newton predictor of the step from the state converged at
+        //- tPrescribed to t: residual and Jacobian with the prescribed end
+        //- values of tPrescribed and their change to t linearised
+        //- (beam::assemble); the same as assemble(t) if tPrescribed == t
         beamSystem& assemble
         (
             const scalar t,
-            const bool jac = true,
-            const scalar tPrescribed = -GREAT
+            const bool jac,
+            const scalar tPrescribed
         );
 
         //- Did every end-node rotation of the last assembly converge?

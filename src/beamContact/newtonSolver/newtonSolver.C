@@ -13,6 +13,7 @@ License
 #include "newtonSolver.H"
 #include "dictionaryChecks.H"
 #include "OSspecific.H"
+#include "StringStream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -137,6 +138,26 @@ bool Foam::newtonSolver::solve
     }
     iterations_ = maxIterations_;
     return false;
+}
+
+
+Foam::string Foam::newtonSolver::failure(const word& time) const
+{
+    OStringStream os;
+    if (singular_)
+    {
+        os  << "Singular linear system at time " << time
+            << ", Newton iteration " << iterations_ << " (|R| = "
+            << residual_ << "). Is every beam held against rigid-body"
+            << " motion (prescribed displacement and rotation at an end)?";
+    }
+    else
+    {
+        os  << "Newton did not converge at time " << time << " within "
+            << maxIterations_ << " iterations (last |R| = " << residual_
+            << ", |phi| = " << correction_ << ").";
+    }
+    return os.str();
 }
 
 

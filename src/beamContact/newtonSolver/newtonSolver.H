@@ -142,6 +142,9 @@ public:
             return singular_;
         }
 
+        //- Why the last solve of the step at time failed, for the user
+        string failure(const word& time) const;
+
         //- Wall-clock seconds spent so far in assembly (residual, tangent
         //- and update of the state) and in the linear solver
         scalar assemblyTime() const
