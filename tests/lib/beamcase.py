@@ -1,6 +1,7 @@
-"""Helpers for the regression tests: copy a tutorial case, change entries,
-run beamMesh and beamContactFoam, read postProcessing/0/beamEnds.dat and
-newton.dat. Standard library only."""
+"""Helpers for the regression tests: copy a tutorial case, change entries
+and patch conditions, run beamMesh and beamContactFoam, read
+postProcessing/<start>/beamEnds.dat and newton.dat, time directories and
+ASCII vector fields and points. Standard library only."""
 
 import csv
 import math
@@ -64,9 +65,74 @@ def run(case, apps=("beamMesh", "beamContactFoam")):
             raise RuntimeError("%s failed in %s (exit %d)" % (app, case, rc))
 
 
-def table(case, name):
-    """Columns of postProcessing/0/<name>: dict name -> list of floats."""
-    path = os.path.join(case, "postProcessing", "0", name)
+def replace_patch(case, field, patch, body):
+    """Replace the dictionary of patch in 0/<field> by body."""
+    path = os.path.join(case, "0", field)
+    with open(path) as f:
+        text = f.read()
+    new, n = re.subn(r"(\n\s*%s\s*)\{[^}]*\}" % re.escape(patch),
+                     lambda m: m.group(1) + "{ " + body + " }", text, count=1)
+    if n != 1:
+        raise KeyError("%s not found in %s" % (patch, path))
+    with open(path, "w") as f:
+        f.write(new)
+
+
+def times(case):
+    """Time directories of a case, sorted by time."""
+    out = []
+    for d in os.listdir(case):
+        try:
+            out.append((float(d), d))
+        except ValueError:
+            pass
+    return [d for _, d in sorted(out)]
+
+
+NUM = r"([-+0-9.eE]+|nan|-?inf)"
+VEC = r"\(\s*%s\s+%s\s+%s\s*\)" % (NUM, NUM, NUM)
+
+
+def vectors(text):
+    """Vectors of a 'uniform (..)', 'nonuniform List<vector> N (..)' or
+    'N (..)' list at the start of text (uniform: one vector)."""
+    text = text.lstrip()
+    if text.startswith("uniform"):
+        m = re.match(r"uniform\s*" + VEC, text)
+        return [tuple(float(x) for x in m.groups())]
+    m = re.match(r"(?:nonuniform\s+List<vector>\s*)?(\d+)\s*\(", text)
+    n = int(m.group(1))
+    out = [tuple(float(x) for x in v.groups())
+           for v in re.finditer(VEC, text[m.end():])][:n]
+    assert len(out) == n
+    return out
+
+
+def read_field(path, patches=()):
+    """Cell values and the values of the given patches of an ASCII
+    volVectorField file: dict 'internalField' / patch name -> vectors."""
+    with open(path) as f:
+        text = f.read()
+    i = text.index("\ninternalField") + len("\ninternalField")
+    out = {"internalField": vectors(text[i:])}
+    for p in patches:
+        m = re.search(r"\n\s*%s\s*\{" % re.escape(p), text)
+        v = re.search(r"\n\s*value\s", text[m.end():])
+        out[p] = vectors(text[m.end() + v.end():])
+    return out
+
+
+def read_points(path):
+    """Points of a polyMesh/points file."""
+    with open(path) as f:
+        text = f.read()
+    return vectors(text[text.index("// * *"):].split("\n", 1)[1])
+
+
+def table(case, name, start="0"):
+    """Columns of postProcessing/<start>/<name>: dict name -> list of
+    floats."""
+    path = os.path.join(case, "postProcessing", start, name)
     header, rows = None, []
     with open(path) as f:
         for line in f:
@@ -77,8 +143,8 @@ def table(case, name):
     return {h: [r[i] for r in rows] for i, h in enumerate(header)}
 
 
-def ends(case):
-    return table(case, "beamEnds.dat")
+def ends(case, start="0"):
+    return table(case, "beamEnds.dat", start)
 
 
 def newton(case):

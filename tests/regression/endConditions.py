@@ -83,19 +83,6 @@ PRINT = 5e-12                   # relative precision of beamEnds.dat
 TWO_PI = 2*math.pi
 
 
-def replace_patch(case, field, patch, body):
-    """Replace the dictionary of patch in 0/<field> by body."""
-    path = os.path.join(case, "0", field)
-    with open(path) as f:
-        text = f.read()
-    new, n = re.subn(r"(\n\s*%s\s*)\{[^}]*\}" % re.escape(patch),
-                     lambda m: m.group(1) + "{ " + body + " }", text, count=1)
-    if n != 1:
-        raise KeyError("%s not found in %s" % (patch, path))
-    with open(path, "w") as f:
-        f.write(new)
-
-
 def add_line_load(case, value):
     path = os.path.join(case, "constant", "beamProperties")
     with open(path) as f:
@@ -124,8 +111,8 @@ def case(name, nCells=20, steps=1, length=L0, nu=None, W_end=None,
     if nu is not None:
         entries.append(("constant/beamProperties", "nu", repr(nu)))
     c = bc.prepare("beams/rollUp", "endConditions_" + name, entries)
-    replace_patch(c, "W", "cantilever_end", W_end or "type free;")
-    replace_patch(c, "Theta", "cantilever_end", Theta_end or "type free;")
+    bc.replace_patch(c, "W", "cantilever_end", W_end or "type free;")
+    bc.replace_patch(c, "Theta", "cantilever_end", Theta_end or "type free;")
     if lineLoad is not None:
         add_line_load(c, lineLoad)
     bc.run(c)
@@ -134,19 +121,8 @@ def case(name, nCells=20, steps=1, length=L0, nu=None, W_end=None,
 
 def last_field(case, name):
     """Cell values of field name at the last written time."""
-    times = [d for d in os.listdir(case)
-             if re.match(r"^[0-9.eE+-]+$", d) and d != "0"]
-    t = max(times, key=float)
-    with open(os.path.join(case, t, name)) as f:
-        text = f.read()
-    m = re.search(r"internalField\s+uniform\s+\(([^()]+)\)", text)
-    if m:
-        return [[float(x) for x in m.group(1).split()]]
-    m = re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(",
-                  text)
-    n = int(m.group(1))
-    vecs = re.findall(r"\(([^()]+)\)", text[m.end():])[:n]
-    return [[float(x) for x in v.split()] for v in vecs]
+    return bc.read_field(os.path.join(case, bc.times(case)[-1], name))[
+        "internalField"]
 
 
 def rel(a, b):
@@ -377,11 +353,11 @@ for ANG in (0.2, 0.4):
                     ("system/controlDict", "writeInterval", "1"),
                     ("system/fvSolution", "residualTolerance", repr(RES)),
                     ("system/fvSolution", "correctionTolerance", repr(COR))])
-    replace_patch(c, "Theta", "cantilever_start",
+    bc.replace_patch(c, "Theta", "cantilever_start",
                   "type fixedRotation; rotation table ((0 (0 0 0))"
                   " (1 (0 0 %r)));" % ANG)
-    replace_patch(c, "W", "cantilever_end", "type free;")
-    replace_patch(c, "Theta", "cantilever_end", "type free;")
+    bc.replace_patch(c, "W", "cantilever_end", "type free;")
+    bc.replace_patch(c, "Theta", "cantilever_end", "type free;")
     bc.run(c)
     e = bc.ends(c)
     tip = [x[-1] for x in vec(e, "end", "W")]

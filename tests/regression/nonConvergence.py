@@ -46,60 +46,6 @@ check = bc.Check("nonConvergence")
 
 # * * * * * * * * * * * * * * * * * Helpers * * * * * * * * * * * * * * * * //
 
-NUM = r"([-+0-9.eE]+|nan|-?inf)"
-VEC = r"\(\s*%s\s+%s\s+%s\s*\)" % (NUM, NUM, NUM)
-
-
-def vectors(text):
-    """Vectors of a 'uniform (..)', 'nonuniform List<vector> N (..)' or
-    'N (..)' list at the start of text."""
-    text = text.lstrip()
-    if text.startswith("uniform"):
-        m = re.match(r"uniform\s*" + VEC, text)
-        return [tuple(float(x) for x in m.groups())]
-    m = re.match(r"(?:nonuniform\s+List<vector>\s*)?(\d+)\s*\(", text)
-    n = int(m.group(1))
-    out = [tuple(float(x) for x in v.groups())
-           for v in re.finditer(VEC, text[m.end():])][:n]
-    assert len(out) == n
-    return out
-
-
-def read_field(path, patches):
-    """Cell values and the values of the given patches of a volVectorField
-    file: dict 'cells' / patch name -> list of vectors."""
-    with open(path) as f:
-        text = f.read()
-    i = text.index("\ninternalField") + len("\ninternalField")
-    out = {"cells": vectors(text[i:])}
-    for p in patches:
-        m = re.search(r"\n\s*%s\s*\{" % re.escape(p), text)
-        v = re.search(r"\n\s*value\s", text[m.end():])
-        out[p] = vectors(text[m.end() + v.end():])
-    return out
-
-
-def read_points(path):
-    with open(path) as f:
-        text = f.read()
-    return vectors(text[text.index("// * *"):].split("\n", 1)[1])
-
-
-def dist(a, b):
-    return math.sqrt(sum((x - y)**2 for x, y in zip(a, b)))
-
-
-def times(case):
-    """Time directories of a case, sorted."""
-    out = []
-    for d in os.listdir(case):
-        try:
-            out.append((float(d), d))
-        except ValueError:
-            pass
-    return [d for _, d in sorted(out)]
-
-
 def digest(directory):
     """md5 of the names and contents of all files under directory."""
     h = hashlib.md5()
@@ -159,7 +105,7 @@ zero = digest(os.path.join(case, "0"))
 rc, log = solve(case)
 check_failure("midRun", rc, log, "0.375", "0.35")
 
-dirs = times(case)
+dirs = bc.times(case)
 check(dirs == ["0", "0.1", "0.2", "0.3", "0.35"],
       "midRun: time directories %s (expected 0 0.1 0.2 0.3 0.35: the last"
       " converged time 0.35 written, the failed 0.375 not)" % " ".join(dirs))
@@ -181,20 +127,20 @@ bc.run(ref)
 scales = {"W": (1.0, "m"), "Theta": (1.0, "rad"), "beamForce": (M/L, "N"),
           "beamMoment": (M, "N m")}
 for q, (scale, unit) in scales.items():
-    a = read_field(os.path.join(case, "0.35", q), ENDS)
-    b = read_field(os.path.join(ref, "0.35", q), ENDS)
-    for part in ("cells",) + ENDS:
-        d = max(dist(x, y) for x, y in zip(a[part], b[part]))
-        what = "cells" if part == "cells" else "patch " + part
+    a = bc.read_field(os.path.join(case, "0.35", q), ENDS)
+    b = bc.read_field(os.path.join(ref, "0.35", q), ENDS)
+    for part in ("internalField",) + ENDS:
+        d = max(math.dist(x, y) for x, y in zip(a[part], b[part]))
+        what = "cells" if part == "internalField" else "patch " + part
         check(d <= TOL*scale,
               "midRun: 0.35/%s, %s: differs from the normally written"
               " state by %.2e %s (limit %.1e)%s"
               % (q, what, d, unit, TOL*scale,
                  "" if d <= TOL*scale else ": written %s, converged %s"
                  % (a[part][-1], b[part][-1])))
-pa = read_points(os.path.join(case, "0.35", "polyMesh", "points"))
-pb = read_points(os.path.join(ref, "0.35", "polyMesh", "points"))
-d = [dist(x, y) for x, y in zip(pa, pb)]
+pa = bc.read_points(os.path.join(case, "0.35", "polyMesh", "points"))
+pb = bc.read_points(os.path.join(ref, "0.35", "polyMesh", "points"))
+d = [math.dist(x, y) for x, y in zip(pa, pb)]
 check(len(pa) == len(pb) and max(d) <= TOL,
       "midRun: 0.35/polyMesh/points: max difference %.2e m over %d points"
       " (%d beyond the limit %g m)" % (max(d), len(pa),
@@ -210,7 +156,7 @@ bc.set_entry(os.path.join(case, "system", "controlDict"), "startFrom",
 last = digest(os.path.join(case, "0.35"))
 rc, log = solve(case, "log.beamContactFoam.restart")
 check_failure("restart", rc, log, "0.375", None)
-dirs = times(case)
+dirs = bc.times(case)
 check(dirs == ["0", "0.1", "0.2", "0.3", "0.35"]
       and digest(os.path.join(case, "0.35")) == last
       and digest(os.path.join(case, "0")) == zero,
@@ -226,7 +172,7 @@ bc.run(case, apps=("beamMesh",))
 zero = digest(os.path.join(case, "0"))
 rc, log = solve(case)
 check_failure("firstStep", rc, log, "0.025", None)
-dirs = times(case)
+dirs = bc.times(case)
 check(dirs == ["0"] and digest(os.path.join(case, "0")) == zero,
       "firstStep: time directories %s (expected 0 only); 0/ byte for byte"
       " unchanged (md5 %s)" % (" ".join(dirs), zero))
@@ -238,9 +184,9 @@ case = bc.prepare("beams/rollUp", "nonConvergence_unsupported")
 w = os.path.join(case, "0", "W")
 with open(w) as f:
     text = f.read()
-free = re.sub(r"(cantilever_start\s*\{)[^}]*\}", r"\1 type free; }", text)
-with open(w, "w") as f:
-    f.write(free)
+bc.replace_patch(case, "W", "cantilever_start", "type free;")
+with open(w) as f:
+    free = f.read()
 bc.run(case, apps=("beamMesh",))
 zero = digest(os.path.join(case, "0"))
 rc, log = solve(case)
@@ -250,7 +196,7 @@ check(free != text and m is not None
       and "did not converge" not in msg,
       "unsupported: message: %s" % (m.group(0) if m else msg[-200:]))
 crash = re.search(r"sigFpe|sigSegv|Segmentation|printStack", log)
-dirs = times(case)
+dirs = bc.times(case)
 check(rc == 1 and crash is None and dirs == ["0"]
       and digest(os.path.join(case, "0")) == zero,
       "unsupported: exit status %d (expected 1, no signal), time"

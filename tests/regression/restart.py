@@ -47,39 +47,6 @@ check = bc.Check("restart")
 
 # * * * * * * * * * * * * * * * OpenFOAM fields * * * * * * * * * * * * * * //
 
-NUM = r"([-+0-9.eE]+|nan|-?inf)"
-VEC = r"\(\s*%s\s+%s\s+%s\s*\)" % (NUM, NUM, NUM)
-
-
-def vectors(text):
-    """Vectors of a 'uniform (..)' or 'nonuniform List<vector> N (..)' value
-    at the start of text (uniform: one vector)."""
-    text = text.lstrip()
-    if text.startswith("uniform"):
-        m = re.match(r"uniform\s*" + VEC, text)
-        return [tuple(float(x) for x in m.groups())]
-    m = re.match(r"nonuniform\s+List<vector>\s*(\d+)\s*\(", text)
-    n = int(m.group(1))
-    out = [tuple(float(x) for x in v.groups())
-           for v in re.finditer(VEC, text[m.end():])][:n]
-    assert len(out) == n
-    return out
-
-
-def read_field(path, patches):
-    """Cell values and the values of the given patches of a volVectorField
-    file: dict 'internalField' / patch name -> list of vectors."""
-    with open(path) as f:
-        text = f.read()
-    out = {"internalField": vectors(text[text.index("\ninternalField")
-                                         + len("\ninternalField"):])}
-    for p in patches:
-        m = re.search(r"\n\s*%s\s*\{" % re.escape(p), text)
-        v = re.search(r"\n\s*value\s", text[m.end():])
-        out[p] = vectors(text[m.end() + v.end():])
-    return out
-
-
 # * * * * * * * * * * * * * * * * Rotations * * * * * * * * * * * * * * * * //
 
 def rot(theta):
@@ -105,10 +72,6 @@ def rot_angle(a, b):
     return 2*math.asin(min(1.0, d/(2*math.sqrt(2))))
 
 
-def dist(a, b):
-    return math.sqrt(sum((x - y)**2 for x, y in zip(a, b)))
-
-
 # * * * * * * * * * * * * * * * * * Runs * * * * * * * * * * * * * * * * * //
 
 def solve(case, log):
@@ -118,19 +81,6 @@ def solve(case, log):
     if rc != 0:
         raise RuntimeError("beamContactFoam failed in %s (exit %d, see %s)"
                            % (case, rc, log))
-
-
-def ends_at(case, start):
-    """Columns of postProcessing/<start>/beamEnds.dat."""
-    path = os.path.join(case, "postProcessing", start, "beamEnds.dat")
-    header, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                header = line[1:].split()
-            elif line.strip():
-                rows.append([float(x) for x in line.split()])
-    return {h: [r[i] for r in rows] for i, h in enumerate(header)}
 
 
 def history(log, t):
@@ -182,9 +132,9 @@ def restart_pair(label, tutorial, entries, tRestart, mode, Fs, Ms):
 
     # Final time directory: cells and both end patches
     ends = ("cantilever_start", "cantilever_end")
-    fa = {q: read_field(os.path.join(A, "1", q), ends) for q in ("W", "Theta")}
-    fb = {q: read_field(os.path.join(B, "1", q), ends) for q in ("W", "Theta")}
-    dW = max(dist(a, b) for k in fa["W"]
+    fa = {q: bc.read_field(os.path.join(A, "1", q), ends) for q in ("W", "Theta")}
+    fb = {q: bc.read_field(os.path.join(B, "1", q), ends) for q in ("W", "Theta")}
+    dW = max(math.dist(a, b) for k in fa["W"]
              for a, b in zip(fa["W"][k], fb["W"][k]))
     dT = max(rot_angle(a, b) for k in fa["Theta"]
              for a, b in zip(fa["Theta"][k], fb["Theta"][k]))
@@ -194,7 +144,7 @@ def restart_pair(label, tutorial, entries, tRestart, mode, Fs, Ms):
           % (label, tRestart, mode, dW, dT, TOL))
 
     # Every step after the restart: same times, same end values
-    ea, eb = bc.ends(A), ends_at(B, tRestart)
+    ea, eb = bc.ends(A), bc.ends(B, tRestart)
     ia = {round(t, 9): i for i, t in enumerate(ea["time"])}
     after = [t for t in ea["time"] if t > float(tRestart) + 1e-12]
     same = (len(eb["time"]) == len(after)
@@ -209,7 +159,7 @@ def restart_pair(label, tutorial, entries, tRestart, mode, Fs, Ms):
         for end in ends:
             for q in worst:
                 a, b = vec(ea, end + "_" + q, i), vec(eb, end + "_" + q, j)
-                d = rot_angle(a, b) if q == "Theta" else dist(a, b)
+                d = rot_angle(a, b) if q == "Theta" else math.dist(a, b)
                 worst[q] = max(worst[q], d)
     check(worst["W"] <= TOL and worst["Theta"] <= TOL
           and worst["n"] <= TOL*Fs and worst["m"] <= TOL*Ms,
@@ -252,7 +202,7 @@ M = 2*math.pi*100.0/L          # end moment at t = 1 (N m)
 # the tip, and the stored Theta_z must be exactly that
 A, B, eb = restart_pair("rollUp07", "beams/rollUp", (), "0.7", "latestTime",
                         M/L, M)
-th = read_field(os.path.join(B, "0.7", "Theta"), ())["internalField"]
+th = bc.read_field(os.path.join(B, "0.7", "Theta"), ())["internalField"]
 exact = [0.7*2*math.pi*(i + 0.5)/N for i in range(N)]
 beyond = [i for i in range(N) if exact[i] > math.pi]
 err = max(abs(th[i][2] - exact[i]) for i in range(N))
@@ -266,7 +216,7 @@ check(len(beyond) > 0 and err < 1e-6,
 # Final tip of B: back at the clamp with the total rotation 2 pi (identity)
 tipW = vec(eb, "cantilever_end_W", -1)
 tipT = vec(eb, "cantilever_end_Theta", -1)
-gap = dist((L + tipW[0], tipW[1], tipW[2]), (0, 0, 0))
+gap = math.dist((L + tipW[0], tipW[1], tipW[2]), (0, 0, 0))
 check(gap < 1e-4*L and rot_angle(tipT, (0, 0, 0)) < 1e-6,
       "rollUp07: B's tip back at the clamp (%.2e m) with the total rotation"
       " 2 pi (angle to the identity %.2e rad)"
