@@ -253,12 +253,9 @@ bool Foam::beamLinearSolvers::blockLU::solve
 {
     const label n = system.nCells();
 
-    if
-    (
-        system.patternChanged()
-     || nAnalysed_ != system.blocks().size()
-     || diag_.size() != n
-    )
+    // The pattern only grows, so a changed number of blocks is a changed
+    // pattern (also when another user has cleared patternChanged)
+    if (nAnalysed_ != system.blocks().size() || diag_.size() != n)
     {
         analyse(system);
         system.clearPatternChanged();

@@ -35,7 +35,6 @@ struct Foam::beamLinearSolvers::sparseLU::eigenData
     matrix A;
     std::vector<Eigen::Triplet<double, int>> triplets;
     Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
-    bool analysed = false;
     Foam::label nAnalysed = -1;
 };
 
@@ -100,25 +99,20 @@ bool Foam::beamLinearSolvers::sparseLU::solve
     }
 
     // The pattern only grows, so a changed number of blocks is a changed
-    // pattern (also when another solver has cleared patternChanged)
-    if
-    (
-        system.patternChanged()
-     || d.A.rows() != n
-     || d.nAnalysed != system.blocks().size()
-    )
+    // pattern (also when another user has cleared patternChanged)
+    const bool newPattern =
+        d.A.rows() != n || d.nAnalysed != system.blocks().size();
+    if (newPattern)
     {
-        d.nAnalysed = system.blocks().size();
         d.A.resize(n, n);
-        d.analysed = false;
     }
     d.A.setFromTriplets(d.triplets.begin(), d.triplets.end());
     d.A.makeCompressed();
 
-    if (!d.analysed)
+    if (newPattern)
     {
         d.lu.analyzePattern(d.A);
-        d.analysed = true;
+        d.nAnalysed = system.blocks().size();
         system.clearPatternChanged();
     }
     d.lu.factorize(d.A);
