@@ -151,6 +151,22 @@ def newton(case):
     return table(case, "newton.dat")
 
 
+def newton_steps(log):
+    """Newton history of a beamContactFoam log: list of steps, each a list
+    of (|R|, |dw|, |dpsi|) per iteration, in the order of the log."""
+    steps = []
+    pattern = re.compile(r"Newton iteration (\d+): \|R\| = (\S+), "
+                         r"\|dw\| = (\S+), \|dpsi\| = (\S+)")
+    with open(log) as f:
+        for line in f:
+            m = pattern.search(line)
+            if m:
+                if m.group(1) == "1":
+                    steps.append([])
+                steps[-1].append(tuple(float(x) for x in m.groups()[1:]))
+    return steps
+
+
 def interp(x, xs, ys):
     """Linear interpolation of ys(xs) at x (xs increasing)."""
     for i in range(1, len(xs)):

@@ -184,17 +184,8 @@ def make_case(name, beams, steps=STEPS):
 def contractions(case):
     """(last correction, last/previous correction) of every step, the
     correction being max(|dw|, |dpsi|) from the solver log."""
-    steps, cur = [], []
-    with open(os.path.join(case, "log.beamContactFoam")) as f:
-        for line in f:
-            m = re.search(r"Newton iteration (\d+): .*\|dw\| = (\S+), "
-                          r"\|dpsi\| = (\S+)", line)
-            if m:
-                if m.group(1) == "1" and cur:
-                    steps.append(cur)
-                    cur = []
-                cur.append(max(float(m.group(2)), float(m.group(3))))
-    steps.append(cur)
+    steps = [[max(dw, dpsi) for _, dw, dpsi in s] for s in
+             bc.newton_steps(os.path.join(case, "log.beamContactFoam"))]
     return [(s[-1], s[-1]/s[-2]) for s in steps]
 
 

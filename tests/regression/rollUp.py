@@ -35,17 +35,8 @@ check(min(its) >= 3 and max(its) <= 6,
 # Quadratic convergence: the number of correct digits doubles in the last
 # iteration of every step: with e_k = |R_k|/|R_1|, log(e_last)/log(e_prev)
 # >= 1.8 (2 for exact quadratic convergence; round-off only lowers it)
-import re
-steps, cur = [], []
-with open(os.path.join(case, "log.beamContactFoam")) as f:
-    for line in f:
-        m = re.search(r"Newton iteration (\d+): \|R\| = (\S+),", line)
-        if m:
-            if m.group(1) == "1" and cur:
-                steps.append(cur)
-                cur = []
-            cur.append(float(m.group(2)))
-steps.append(cur)
+steps = [[R for R, _, _ in s] for s in
+         bc.newton_steps(os.path.join(case, "log.beamContactFoam"))]
 orders = [math.log(r[-1]/r[0])/math.log(r[-2]/r[0]) for r in steps]
 check(min(orders) >= 1.8,
       "quadratic convergence: digit ratio of the last iteration min %.2f,"
