@@ -124,7 +124,7 @@ int main(int argc, char *argv[])
             {
                 beams.updateFields();
                 runTime.writeNow();
-                beams.writePoints();
+                beams.write();
             }
 
             FatalErrorInFunction
@@ -140,7 +140,7 @@ int main(int argc, char *argv[])
 
         outputTimer.timeIncrement();
         beams.storeState();
-        beams.writeEnds();
+        beams.writeStep();
         newton.writeLog(runTime);
 
         // Fields for writing, and for function objects at every step; the
@@ -156,7 +156,7 @@ int main(int argc, char *argv[])
         if (write)
         {
             runTime.writeNow();
-            beams.writePoints();
+            beams.write();
         }
         outputTime += outputTimer.timeIncrement();
 
@@ -165,7 +165,8 @@ int main(int argc, char *argv[])
 
     Info().precision(3);
     Info<< "Wall-clock time: assembly " << newton.assemblyTime()
-        << " s, linear solver " << newton.solveTime()
+        << " s (contact search " << beams.contactSearchTime()
+        << " s), linear solver " << newton.solveTime()
         << " s, output " << outputTime << " s, total "
         << wallClock.elapsedTime() << " s" << nl;
 

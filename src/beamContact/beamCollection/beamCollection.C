@@ -24,7 +24,7 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
         dictionaryChecks::checkKeywords
         (
             dict,
-            {"beams", "crossSectionPoints"}
+            {"beams", "crossSectionPoints", "contact"}
         ).getOrDefault<label>("crossSectionPoints", 16)
     ),
     nCells_(0)

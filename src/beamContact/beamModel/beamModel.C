@@ -13,6 +13,7 @@ License
 #include "beamModel.H"
 #include "beamEndFvPatchVectorField.H"
 #include "rotationTools.H"
+#include "dictionaryChecks.H"
 #include "pointIOField.H"
 #include "calculatedFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
@@ -40,7 +41,9 @@ Foam::volVectorField Foam::beamModel::readField
 }
 
 
-Foam::volVectorField Foam::beamModel::outputField
+template<class Type>
+Foam::GeometricField<Type, Foam::fvPatchField, Foam::volMesh>
+Foam::beamModel::outputField
 (
     const fvMesh& mesh,
     const word& name,
@@ -52,17 +55,17 @@ Foam::volVectorField Foam::beamModel::outputField
     wordList patchTypes
     (
         mesh.boundary().size(),
-        calculatedFvPatchVectorField::typeName
+        calculatedFvPatchField<Type>::typeName
     );
     forAll(mesh.boundary(), patchi)
     {
         if (isA<wallPolyPatch>(mesh.boundaryMesh()[patchi]))
         {
-            patchTypes[patchi] = zeroGradientFvPatchVectorField::typeName;
+            patchTypes[patchi] = zeroGradientFvPatchField<Type>::typeName;
         }
     }
 
-    return volVectorField
+    return GeometricField<Type, fvPatchField, volMesh>
     (
         IOobject
         (
@@ -73,7 +76,7 @@ Foam::volVectorField Foam::beamModel::outputField
             IOobject::AUTO_WRITE
         ),
         mesh,
-        dimensionedVector(dims, Zero),
+        dimensioned<Type>(dims, Zero),
         patchTypes
     );
 }
@@ -134,16 +137,45 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     beams_(properties_),
     W_(readField(mesh, "W")),
     Theta_(readField(mesh, "Theta")),
-    force_(outputField(mesh, "beamForce", dimForce)),
-    moment_(outputField(mesh, "beamMoment", dimForce*dimLength)),
+    force_(outputField<vector>(mesh, "beamForce", dimForce)),
+    moment_(outputField<vector>(mesh, "beamMoment", dimForce*dimLength)),
     system_(beams_.nCells()),
     wStored_(beams_.size()),
     LambdaStored_(beams_.size()),
     thetaStored_(beams_.size()),
     thetaEndStored_(beams_.size()),
+    contact_(),
+    contactForce_(),
+    contactGap_(),
     endsFile_()
 {
     checkMesh();
+
+    if (properties_.found("contact"))
+    {
+        contact_.reset
+        (
+            new beamContactModel
+            (
+                dictionaryChecks::subDict(properties_, "contact"),
+                beams_
+            )
+        );
+        contactForce_.reset
+        (
+            new volVectorField
+            (
+                outputField<vector>(mesh, "contactForce", dimForce)
+            )
+        );
+        contactGap_.reset
+        (
+            new volScalarField
+            (
+                outputField<scalar>(mesh, "contactGap", dimLength)
+            )
+        );
+    }
 
     forAll(beams_, bi)
     {
@@ -175,8 +207,14 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         thetaEndStored_[bi][1] = Theta_.boundaryField()[e][0];
     }
 
-    // End nodes of the initial state
+    // End nodes of the initial state; the contacts of a restart, or of a
+    // search
     assemble(mesh.time().value(), false);
+    if (contact_.valid())
+    {
+        contact_->readState(mesh.time());
+        contact_->updateActiveSet();
+    }
     storeState();
 }
 
@@ -187,7 +225,8 @@ Foam::beamSystem& Foam::beamModel::assemble
 (
     const scalar t,
     const bool jac,
-    const scalar tPrescribed
+    const scalar tPrescribed,
+    const label iteration
 )
 {
     system_.reset();
@@ -195,7 +234,41 @@ Foam::beamSystem& Foam::beamModel::assemble
     {
         b.assemble(t, system_, jac, tPrescribed);
     }
+    if (contact_.valid())
+    {
+        contact_->evaluate();
+        if
+        (
+            iteration == 2
+         || (iteration > 2 && contact_->everyIteration())
+        )
+        {
+            contact_->updateActiveSet();
+        }
+        contact_->updateMultipliersInside(iteration);
+        contact_->addTo(system_, jac);
+    }
     return system_;
+}
+
+
+bool Foam::beamModel::contactChanged()
+{
+    return
+        contact_.valid()
+     && (contact_->updateActiveSet() || contact_->updateMultipliersNested());
+}
+
+
+Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
+{
+    return contact_.valid() ? contact_->passThrough(t) : string();
+}
+
+
+Foam::scalar Foam::beamModel::contactSearchTime() const
+{
+    return contact_.valid() ? contact_->searchTime() : 0;
 }
 
 
@@ -251,6 +324,10 @@ void Foam::beamModel::storeState()
             );
         }
     }
+    if (contact_.valid())
+    {
+        contact_->storeState();
+    }
 }
 
 
@@ -261,137 +338,12 @@ void Foam::beamModel::restoreState()
         beams_[bi].wRef() = wStored_[bi];
         beams_[bi].LambdaRef() = LambdaStored_[bi];
     }
+    if (contact_.valid())
+    {
+        contact_->restoreState();
+    }
     // Re-evaluate end nodes and faces of the restored state
     assemble(mesh_.time().value(), false);
-}
-
-
-void Foam::beamModel::updateFields()
-{
-    vectorField& W = W_.primitiveFieldRef();
-    vectorField& Theta = Theta_.primitiveFieldRef();
-    vectorField& F = force_.primitiveFieldRef();
-    vectorField& M = moment_.primitiveFieldRef();
-
-    vectorField n, m;
-    forAll(beams_, bi)
-    {
-        const beam& b = beams_[bi];
-        b.cellResultants(n, m);
-        for (label i = 0; i < b.nCells(); ++i)
-        {
-            const label c = b.start() + i;
-            W[c] = b.w()[i];
-            Theta[c] = thetaStored_[bi][i];
-            F[c] = n[i];
-            M[c] = m[i];
-        }
-    }
-
-    // Lateral surface and other patches: the cell values
-    forAll(mesh_.boundary(), patchi)
-    {
-        for (volVectorField* fld : {&W_, &Theta_, &force_, &moment_})
-        {
-            fvPatchVectorField& pf = fld->boundaryFieldRef()[patchi];
-            pf == pf.patchInternalField();
-        }
-    }
-
-    // End patches: the end-node values
-    forAll(beams_, bi)
-    {
-        const beam& b = beams_[bi];
-        for (label e = 0; e < 2; ++e)
-        {
-            const label patchi = endPatch(b, e);
-            const beam::endNode& node = b.end(e);
-            const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
-
-            W_.boundaryFieldRef()[patchi] == (node.r - b.r0End(e));
-            Theta_.boundaryFieldRef()[patchi] == thetaEndStored_[bi][e];
-            force_.boundaryFieldRef()[patchi] == f.n;
-            moment_.boundaryFieldRef()[patchi] == f.m;
-        }
-    }
-}
-
-
-void Foam::beamModel::writeEnds()
-{
-    if (!endsFile_.valid())
-    {
-        const fileName dir
-        (
-            mesh_.time().globalPath()/"postProcessing"
-           /mesh_.time().timeName(mesh_.time().startTime().value())
-        );
-        mkDir(dir);
-        endsFile_.reset(new OFstream(dir/"beamEnds.dat"));
-        OFstream& os = endsFile_();
-        os  << "# End values of the beams: displacement W (m), rotation"
-            << " vector Theta (rad), force n and moment m (spatial) on the"
-            << " end face" << nl << "# time";
-        for (const beam& b : beams_)
-        {
-            for (const word end : {"start", "end"})
-            {
-                for (const word q : {"W", "Theta", "n", "m"})
-                {
-                    for (const char c : {'x', 'y', 'z'})
-                    {
-                        os  << ' ' << b.name() << '_' << end << '_' << q << c;
-                    }
-                }
-            }
-        }
-        os  << nl;
-    }
-
-    OFstream& os = endsFile_();
-    os.precision(12);
-    os  << mesh_.time().value();
-    forAll(beams_, bi)
-    {
-        const beam& b = beams_[bi];
-        for (label e = 0; e < 2; ++e)
-        {
-            const beam::endNode& node = b.end(e);
-            const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
-            const vector v[4] =
-            {
-                node.r - b.r0End(e),
-                thetaEndStored_[bi][e],
-                f.n,
-                f.m
-            };
-            for (const vector& q : v)
-            {
-                os  << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
-            }
-        }
-    }
-    os  << endl;
-}
-
-
-void Foam::beamModel::writePoints() const
-{
-    pointIOField points
-    (
-        IOobject
-        (
-            "points",
-            mesh_.time().timeName(),
-            polyMesh::meshSubDir,
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        beams_.points()
-    );
-    points.write();
 }
 
 

@@ -21,6 +21,7 @@ Description
 
 SourceFiles
     beamModel.C
+    beamModelIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -29,6 +30,7 @@ SourceFiles
 
 #include "beamCollection.H"
 #include "beamSystem.H"
+#include "beamContactModel.H"
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
@@ -72,6 +74,11 @@ class beamModel
         List<vectorField> thetaStored_;
         List<FixedList<vector, 2>> thetaEndStored_;
 
+        //- Contact (if constant/beamProperties has a contact dictionary)
+        autoPtr<beamContactModel> contact_;
+        autoPtr<volVectorField> contactForce_;
+        autoPtr<volScalarField> contactGap_;
+
         //- End values per time step
         autoPtr<OFstream> endsFile_;
 
@@ -82,7 +89,8 @@ class beamModel
         static volVectorField readField(const fvMesh& mesh, const word& name);
 
         //- Construct a calculated output field
-        static volVectorField outputField
+        template<class Type>
+        static GeometricField<Type, fvPatchField, volMesh> outputField
         (
             const fvMesh& mesh,
             const word& name,
@@ -121,23 +129,38 @@ public:
             return properties_;
         }
 
-        //- Assemble residual and (if jac) Jacobian at time t
-        //- Residual and (if jac) Jacobian of all beams at time t
+        //- Residual and (if jac) Jacobian of all beams and contacts at
+        //- time t
         beamSystem& assemble(const scalar t, const bool jac = true)
         {
-            return assemble(t, jac, t);
+            return assemble(t, jac, t, 0);
         }
 
-        //- Newton predictor of the step from the state converged at
-        //- tPrescribed to t: residual and Jacobian with the prescribed end
-        //- values of tPrescribed and their change to t linearised
-        //- (beam::assemble); the same as assemble(t) if tPrescribed == t
+        //- Residual and Jacobian of Newton iteration `iteration` (0: an
+        //- evaluation outside Newton). With tPrescribed != t (predictor)
+        //- the prescribed end values are those of tPrescribed and their
+        //- change to t enters linearised (beam::assemble). The contact
+        //- active set is updated at iteration 2 (after the predictor), or
+        //- at every iteration > 1 with search everyIteration;
+        //- augmented Lagrangian multipliers inside Newton from iteration 3
         beamSystem& assemble
         (
             const scalar t,
             const bool jac,
-            const scalar tPrescribed
+            const scalar tPrescribed,
+            const label iteration
         );
+
+        //- After a converged Newton solve: re-check the contact active set
+        //- and make the nested multiplier update; true if either changed
+        //- (the step is not converged yet)
+        bool contactChanged();
+
+        //- Empty, or the message of a contact pass-through
+        string contactPassThrough(const scalar t) const;
+
+        //- Wall-clock seconds of the contact search so far
+        scalar contactSearchTime() const;
 
         //- Did every end-node rotation of the last assembly converge?
         bool endsConverged() const;
@@ -154,11 +177,13 @@ public:
         //- Update the output fields from the state
         void updateFields();
 
-        //- Append the end values at the current time to beamEnds.dat
-        void writeEnds();
+        //- Append the values of a converged step: end values to
+        //- beamEnds.dat, the contacts to contacts.dat, contactSummary.dat
+        void writeStep();
 
-        //- Write the deformed points to <time>/polyMesh/points
-        void writePoints() const;
+        //- Write what the registered fields do not hold: the deformed
+        //- points (<time>/polyMesh/points) and the contact state
+        void write() const;
 };
 
 

@@ -12,7 +12,7 @@ License
 
 #include "newtonSolver.H"
 #include "dictionaryChecks.H"
-#include "OSspecific.H"
+#include "postProcessingFile.H"
 #include "StringStream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -62,6 +62,7 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     residual_(0),
     correction_(0),
     singular_(false),
+    passThrough_(),
     timer_(),
     assemblyTime_(0),
     solveTime_(0)
@@ -86,11 +87,17 @@ bool Foam::newtonSolver::solve
 )
 {
     singular_ = false;
+    passThrough_.clear();
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
-        beamSystem& system =
-            model.assemble(t, true, iterations_ == 1 ? tPrevious : t);
+        beamSystem& system = model.assemble
+        (
+            t,
+            true,
+            iterations_ == 1 ? tPrevious : t,
+            iterations_
+        );
         residual_ = system.residualNorm();
         assemblyTime_ += timer_.timeIncrement();
 
@@ -127,12 +134,16 @@ bool Foam::newtonSolver::solve
         )
         {
             // End nodes and face resultants of the corrected state; not
-            // converged while an end rotation under its moment is not
+            // converged while an end rotation under its moment is not, or
+            // while the contact active set or multipliers change
             model.assemble(t, false);
+            const bool converged =
+                model.endsConverged() && !model.contactChanged();
             assemblyTime_ += timer_.timeIncrement();
-            if (model.endsConverged())
+            if (converged)
             {
-                return true;
+                passThrough_ = model.contactPassThrough(t);
+                return passThrough_.empty();
             }
         }
     }
@@ -144,7 +155,11 @@ bool Foam::newtonSolver::solve
 Foam::string Foam::newtonSolver::failure(const word& time) const
 {
     OStringStream os;
-    if (singular_)
+    if (!passThrough_.empty())
+    {
+        os  << passThrough_.c_str();
+    }
+    else if (singular_)
     {
         os  << "Singular linear system at time " << time
             << ", Newton iteration " << iterations_ << " (|R| = "
@@ -165,14 +180,12 @@ void Foam::newtonSolver::writeLog(const Time& runTime)
 {
     if (!log_.valid())
     {
-        const fileName dir
+        log_ = postProcessingFile
         (
-            runTime.globalPath()/"postProcessing"
-           /runTime.timeName(runTime.startTime().value())
+            runTime,
+            "newton.dat",
+            "# time iterations residual correction"
         );
-        mkDir(dir);
-        log_.reset(new OFstream(dir/"newton.dat"));
-        log_() << "# time iterations residual correction" << nl;
     }
     log_()
         << runTime.value() << ' ' << iterations_ << ' '

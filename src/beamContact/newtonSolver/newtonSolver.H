@@ -89,6 +89,9 @@ class newtonSolver
         //- Did the last solve stop at a singular linear system?
         bool singular_;
 
+        //- Contact pass-through of the last solve (empty if none)
+        string passThrough_;
+
         //- Wall-clock seconds spent in assembly and in the linear solver
         clockTime timer_;
         scalar assemblyTime_;

@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamModel.H"
+#include "postProcessingFile.H"
+#include "pointIOField.H"
+#include "StringStream.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::beamModel::updateFields()
+{
+    vectorField& W = W_.primitiveFieldRef();
+    vectorField& Theta = Theta_.primitiveFieldRef();
+    vectorField& F = force_.primitiveFieldRef();
+    vectorField& M = moment_.primitiveFieldRef();
+
+    vectorField n, m;
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        b.cellResultants(n, m);
+        for (label i = 0; i < b.nCells(); ++i)
+        {
+            const label c = b.start() + i;
+            W[c] = b.w()[i];
+            Theta[c] = thetaStored_[bi][i];
+            F[c] = n[i];
+            M[c] = m[i];
+        }
+    }
+
+    // Lateral surface and other patches: the cell values
+    forAll(mesh_.boundary(), patchi)
+    {
+        for (volVectorField* fld : {&W_, &Theta_, &force_, &moment_})
+        {
+            fvPatchVectorField& pf = fld->boundaryFieldRef()[patchi];
+            pf == pf.patchInternalField();
+        }
+    }
+
+    // End patches: the end-node values
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        for (label e = 0; e < 2; ++e)
+        {
+            const label patchi = endPatch(b, e);
+            const beam::endNode& node = b.end(e);
+            const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
+
+            W_.boundaryFieldRef()[patchi] == (node.r - b.r0End(e));
+            Theta_.boundaryFieldRef()[patchi] == thetaEndStored_[bi][e];
+            force_.boundaryFieldRef()[patchi] == f.n;
+            moment_.boundaryFieldRef()[patchi] == f.m;
+        }
+    }
+
+    if (contact_.valid())
+    {
+        contact_->cellValues
+        (
+            contactForce_->primitiveFieldRef(),
+            contactGap_->primitiveFieldRef()
+        );
+        contactForce_->correctBoundaryConditions();
+        contactGap_->correctBoundaryConditions();
+        forAll(mesh_.boundary(), patchi)
+        {
+            fvPatchVectorField& pf = contactForce_->boundaryFieldRef()[patchi];
+            pf == pf.patchInternalField();
+            fvPatchScalarField& pg = contactGap_->boundaryFieldRef()[patchi];
+            pg == pg.patchInternalField();
+        }
+    }
+}
+
+
+void Foam::beamModel::writeStep()
+{
+    if (!endsFile_.valid())
+    {
+        OStringStream os;
+        os  << "# End values of the beams: displacement W (m), rotation"
+            << " vector Theta (rad), force n and moment m (spatial) on the"
+            << " end face" << nl << "# time";
+        for (const beam& b : beams_)
+        {
+            for (const word end : {"start", "end"})
+            {
+                for (const word q : {"W", "Theta", "n", "m"})
+                {
+                    for (const char c : {'x', 'y', 'z'})
+                    {
+                        os  << ' ' << b.name() << '_' << end << '_' << q << c;
+                    }
+                }
+            }
+        }
+        endsFile_ = postProcessingFile(mesh_.time(), "beamEnds.dat", os.str());
+    }
+
+    OFstream& os = endsFile_();
+    os.precision(12);
+    os  << mesh_.time().value();
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        for (label e = 0; e < 2; ++e)
+        {
+            const beam::endNode& node = b.end(e);
+            const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
+            const vector v[4] =
+            {
+                node.r - b.r0End(e),
+                thetaEndStored_[bi][e],
+                f.n,
+                f.m
+            };
+            for (const vector& q : v)
+            {
+                os  << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+            }
+        }
+    }
+    os  << endl;
+
+    if (contact_.valid())
+    {
+        contact_->writeStep(mesh_.time());
+    }
+}
+
+
+void Foam::beamModel::write() const
+{
+    pointIOField points
+    (
+        IOobject
+        (
+            "points",
+            mesh_.time().timeName(),
+            polyMesh::meshSubDir,
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        beams_.points()
+    );
+    points.write();
+
+    if (contact_.valid())
+    {
+        contact_->writeState(mesh_.time());
+    }
+}
+
+
+// ************************************************************************* //

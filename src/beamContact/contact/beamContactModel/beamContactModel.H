@@ -1,0 +1,287 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::beamContactModel
+
+Description
+    Point-to-point contact between the beams of a beamCollection: Hermite
+    centrelines, search, active set, constraint law, contributions to the
+    beamSystem, multipliers, pass-through detection and output.
+
+    Tracked pairs: every closest-point pair (s on beam A, u on beam B,
+    crossing at least minAngle) whose gap is below searchDistance. Each
+    keeps its closest points from iterate to iterate (Newton from the last
+    ones, so a sliding contact is followed), the normal of the last
+    converged step (its side: the gap is signed), its multiplier and
+    whether it is active.
+
+    Active set. With search everyStep, the set is updated once after the
+    first (predictor) Newton iteration of a step and then fixed; when
+    Newton has converged it is checked again (search for new pairs, law
+    active()); if it changed, Newton continues from there. With search
+    everyIteration the set is updated before every assembly and a step
+    converges only with an unchanged set. A pair found by the search
+    (broad phase: contactSearch over the bounding boxes of all Hermite
+    segments grown by the radius and searchDistance/2; narrow phase:
+    pointContact::closestPoints from the segment midpoints) is new unless
+    a tracked pair of the same two beams has its points on the same two
+    segments, so a contact on a cell face or a segment end is counted once.
+
+    Force on the cells: the node forces of pointContact go to the cells
+    whose centres they are; a force on an end node goes to the end cell
+    with its moment (r_b - r_C) x F_i, linearised through the end node's
+    derivatives (beam::endNode).
+
+    Pass-through: when a converged step leaves a tracked pair with its
+    centrelines on the other side of the normal of the last step, the
+    beams have passed through each other: the step fails.
+
+Usage
+    Optional sub-dictionary \c contact of constant/beamProperties:
+    \table
+        Property       | Description                        | Required | Default
+        pairs          | all, or a list of beam pairs ((a b) (a c)) | yes |
+        searchDistance | margin added to the radii in the search (> 0), m | no | largest radius
+        search         | everyStep or everyIteration        | no       | everyStep
+        pointToPoint   | point contact (below)              | yes      |
+    \endtable
+    \c pointToPoint:
+    \table
+        Property  | Description                          | Required | Default
+        minAngle  | smallest crossing angle, degrees, in (0, 90] | no | 20
+        law       | linearPenalty, quadraticPenalty, augmentedLagrangian | yes |
+        penalty   | p_n (> 0), N/m                       | yes      |
+        regularisation | quadraticPenalty: g-bar (> 0), m | yes (quadraticPenalty) |
+        gapTolerance | augmentedLagrangian: g_lim (> 0), m | yes (augmentedLagrangian) |
+        update    | augmentedLagrangian: nested or insideNewton | no | nested
+        maxUpdates | augmentedLagrangian: updates per step | no    | 50
+    \endtable
+    Example:
+    \verbatim
+    contact
+    {
+        pairs           all;
+        searchDistance  2e-3;
+        search          everyStep;
+        pointToPoint
+        {
+            minAngle    20;
+            law         linearPenalty;
+            penalty     1e8;
+        }
+    }
+    \endverbatim
+
+    Output: cell fields contactForce (N, the contact forces on the cell)
+    and contactGap (m, the smallest gap of the active contacts whose point
+    lies in the cell; searchDistance in cells without one); per converged
+    step postProcessing/<startTime>/contacts.dat (one row per active
+    contact) and contactSummary.dat; per written time
+    <time>/uniform/contactState (the tracked pairs, for restarts).
+
+SourceFiles
+    beamContactModel.C
+    beamContactModelActiveSet.C
+    beamContactModelIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef beamContactModel_H
+#define beamContactModel_H
+
+#include "beamCollection.H"
+#include "beamSystem.H"
+#include "beamContactLaw.H"
+#include "hermiteCentreline.H"
+#include "pointContact.H"
+#include "OFstream.H"
+#include "Time.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class beamContactModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class beamContactModel
+{
+public:
+
+    //- A tracked pair of closest points
+    struct contactPair
+    {
+        label beamA, beamB;
+
+        //- Closest points (reference arc lengths on A and B)
+        scalar s, u;
+
+        //- Normal of the last converged step (the side of A)
+        vector normal;
+
+        //- Multiplier (augmented Lagrangian)
+        scalar lambda;
+
+        bool active;
+
+        //- Were the closest points found in the last evaluation?
+        bool valid;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- The beams
+        const beamCollection& beams_;
+
+        //- May beams i and j touch? (nBeams x nBeams)
+        boolList allowed_;
+
+        scalar searchDistance_;
+
+        bool everyIteration_;
+
+        //- sin(minAngle)
+        scalar sinMinAngle_;
+
+        autoPtr<beamContactLaw> law_;
+
+        //- Current centrelines
+        PtrList<hermiteCentreline> curves_;
+
+        //- Tracked pairs and their kernels of the last evaluation
+        DynamicList<contactPair> pairs_;
+        DynamicList<pointContact> kernels_;
+
+        //- Tracked pairs of the last converged step
+        DynamicList<contactPair> stored_;
+
+        //- Multiplier updates in the current step and the last converged
+        label updates_;
+        label stepUpdates_;
+
+        //- Wall-clock seconds spent in search()
+        mutable clockTime timer_;
+        mutable scalar searchTime_;
+
+        //- Output files (opened at the first writeStep)
+        autoPtr<OFstream> contactsFile_;
+        autoPtr<OFstream> summaryFile_;
+
+
+    // Private Member Functions
+
+        //- Read pairs into allowed_
+        void readPairs(const dictionary& dict);
+
+        //- Evaluate pair i (closest points from its last ones)
+        void evaluatePair(const label i);
+
+        //- Add the node forces of pair i to the system
+        void addPair(const label i, beamSystem& system, const bool jac);
+
+        //- Node j of beam bi: its cell, and for end nodes the end (else -1)
+        void node
+        (
+            const label bi,
+            const label j,
+            label& cell,
+            label& end
+        ) const;
+
+        //- Segment-pair key of a pair (for counting a contact once)
+        FixedList<label, 4> key(const contactPair& p) const;
+
+        //- New pairs of the broad and narrow phase
+        void search(DynamicList<contactPair>& found) const;
+
+        //- Cell of beam bi at s (global numbering) and xi
+        label cellOf(const label bi, const scalar s, scalar& xi) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the contact dictionary
+        beamContactModel(const dictionary& dict, const beamCollection& beams);
+
+
+    // Member Functions
+
+        //- Centrelines and closest points of the current state (after the
+        //- beams' end nodes were updated)
+        void evaluate();
+
+        //- Add the contributions of the active pairs (the kernels keep
+        //- the node forces, for the output)
+        void addTo(beamSystem& system, const bool jac);
+
+        //- Is the active set updated at every iteration?
+        bool everyIteration() const
+        {
+            return everyIteration_;
+        }
+
+        //- Update the active set (search, law); true if it changed
+        bool updateActiveSet();
+
+        //- Augmented Lagrangian inside Newton: update the multipliers of
+        //- the active pairs from the last evaluation (iteration >= 3)
+        void updateMultipliersInside(const label iteration);
+
+        //- After a converged Newton solve: nested multiplier update if a
+        //- gap is above gapTolerance; true if the multipliers changed
+        bool updateMultipliersNested();
+
+        //- Empty, or the message of a pass-through in the current state
+        string passThrough(const scalar t) const;
+
+        //- Store the state as the last converged one (normals, pairs)
+        void storeState();
+
+        //- Go back to the last converged state
+        void restoreState();
+
+        //- Contact force and smallest gap per cell (global numbering)
+        void cellValues(vectorField& force, scalarField& gap) const;
+
+        //- Append the active contacts and a summary line of the step
+        void writeStep(const Time& runTime);
+
+        //- Write the tracked pairs to <time>/uniform/contactState
+        void writeState(const Time& runTime) const;
+
+        //- Wall-clock seconds of the search so far
+        scalar searchTime() const
+        {
+            return searchTime_;
+        }
+
+        //- Read the tracked pairs of a restart, if written
+        void readState(const Time& runTime);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

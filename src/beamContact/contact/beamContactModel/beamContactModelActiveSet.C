@@ -1,0 +1,274 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamContactModel.H"
+#include "contactSearch.H"
+#include "HashSet.H"
+#include "StringStream.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::FixedList<Foam::label, 4> Foam::beamContactModel::key
+(
+    const contactPair& p
+) const
+{
+    return FixedList<label, 4>
+    ({
+        p.beamA,
+        p.beamB,
+        curves_[p.beamA].segment(p.s),
+        curves_[p.beamB].segment(p.u)
+    });
+}
+
+
+void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
+{
+    timer_.timeIncrement();
+    // Broad phase: boxes of all segments of beams that may touch another
+    const label n = beams_.size();
+    const auto searched = [&](const label bi)
+    {
+        for (label bj = 0; bj < n; ++bj)
+        {
+            if (allowed_[bi*n + bj])
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+
+    DynamicList<boundBox> boxes;
+    DynamicList<label> group, beamOf, segmentOf;
+    forAll(beams_, bi)
+    {
+        if (!searched(bi))
+        {
+            continue;
+        }
+        const scalar grow =
+            beams_[bi].section().radius() + 0.5*searchDistance_;
+        const hermiteCentreline& c = curves_[bi];
+        for (label k = 0; k < c.nSegments(); ++k)
+        {
+            boundBox bb(c.segmentBox(k));
+            bb.min() -= vector::uniform(grow);
+            bb.max() += vector::uniform(grow);
+            boxes.append(bb);
+            group.append(bi);
+            beamOf.append(bi);
+            segmentOf.append(k);
+        }
+    }
+    DynamicList<labelPair> candidates;
+    contactSearch::overlappingPairs(boxes, group, candidates);
+
+    // Narrow phase: closest points from the segment midpoints
+    for (const labelPair& ij : candidates)
+    {
+        label i = ij.first(), j = ij.second();
+        if (!allowed_[beamOf[i]*n + beamOf[j]])
+        {
+            continue;
+        }
+        if (beamOf[i] > beamOf[j])
+        {
+            std::swap(i, j);
+        }
+        const hermiteCentreline& A = curves_[beamOf[i]];
+        const hermiteCentreline& B = curves_[beamOf[j]];
+        scalar s = A.segmentMidpoint(segmentOf[i]);
+        scalar u = B.segmentMidpoint(segmentOf[j]);
+        if (!pointContact::closestPoints(A, B, s, u))
+        {
+            continue;
+        }
+        pointContact k;
+        k.evaluate
+        (
+            A, B, s, u,
+            beams_[beamOf[i]].section().radius(),
+            beams_[beamOf[j]].section().radius(),
+            vector::zero
+        );
+        if (k.gap < searchDistance_ && k.sinAngle() >= sinMinAngle_)
+        {
+            found.append
+            (
+                contactPair
+                {
+                    beamOf[i], beamOf[j], s, u, k.d, 0,
+                    law_->active(k.gap, 0), true
+                }
+            );
+        }
+    }
+    searchTime_ += timer_.timeIncrement();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::beamContactModel::updateActiveSet()
+{
+    bool changed = false;
+
+    // Tracked pairs: drop those lost (off a beam end, angle too small) or
+    // now farther than the search distance, and duplicates
+    HashSet<FixedList<label, 4>, Hash<FixedList<label, 4>>> keys;
+    DynamicList<contactPair> kept(pairs_.size());
+    forAll(pairs_, i)
+    {
+        contactPair& p = pairs_[i];
+        const bool far = !p.valid || kernels_[i].gap > searchDistance_;
+        if ((far && p.lambda == 0) || !p.valid || !keys.insert(key(p)))
+        {
+            changed = changed || p.active;
+            continue;
+        }
+        const bool active = law_->active(kernels_[i].gap, p.lambda);
+        changed = changed || (active != p.active);
+        p.active = active;
+        if (!active && law_->multipliers())
+        {
+            p.lambda = 0;
+        }
+        kept.append(p);
+    }
+
+    // New pairs
+    DynamicList<contactPair> found;
+    search(found);
+    for (const contactPair& p : found)
+    {
+        if (keys.insert(key(p)))
+        {
+            changed = changed || p.active;
+            kept.append(p);
+        }
+    }
+
+    pairs_.transfer(kept);
+
+    // Kernels of the kept and new pairs
+    evaluate();
+    return changed;
+}
+
+
+void Foam::beamContactModel::updateMultipliersInside(const label iteration)
+{
+    if (!law_->multipliers() || !law_->insideNewton() || iteration < 3)
+    {
+        return;
+    }
+    bool any = false;
+    forAll(pairs_, i)
+    {
+        contactPair& p = pairs_[i];
+        if (p.active && p.valid)
+        {
+            p.lambda = law_->updated(kernels_[i].gap, p.lambda);
+            any = true;
+        }
+    }
+    updates_ += any;
+}
+
+
+bool Foam::beamContactModel::updateMultipliersNested()
+{
+    if (!law_->multipliers())
+    {
+        return false;
+    }
+    scalar gapMax = 0;
+    forAll(pairs_, i)
+    {
+        if (pairs_[i].active && pairs_[i].valid)
+        {
+            gapMax = max(gapMax, mag(kernels_[i].gap));
+        }
+    }
+    if (gapMax < law_->gapTolerance() || updates_ >= law_->maxUpdates())
+    {
+        return false;
+    }
+    if (law_->insideNewton())
+    {
+        // Not converged until the gaps are: Newton goes on updating
+        return true;
+    }
+    forAll(pairs_, i)
+    {
+        contactPair& p = pairs_[i];
+        if (p.active && p.valid)
+        {
+            p.lambda = law_->updated(kernels_[i].gap, p.lambda);
+        }
+    }
+    ++updates_;
+    return true;
+}
+
+
+Foam::string Foam::beamContactModel::passThrough(const scalar t) const
+{
+    OStringStream os;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        if (p.valid && kernels_[i].sigma < 0)
+        {
+            scalar xiA, xiB;
+            const beam& A = beams_[p.beamA];
+            const beam& B = beams_[p.beamB];
+            os  << "Contact pass-through at time " << t << ": beams "
+                << A.name() << " (cell " << curves_[p.beamA].cell(p.s, xiA)
+                << ") and " << B.name() << " (cell "
+                << curves_[p.beamB].cell(p.u, xiB) << ") have passed"
+                << " through each other (centre distance "
+                << kernels_[i].dist << " m, on the other side of the last"
+                << " converged normal). Increase the penalty, use the"
+                << " augmented Lagrangian law or take smaller steps.";
+            return os.str();
+        }
+    }
+    return string();
+}
+
+
+void Foam::beamContactModel::storeState()
+{
+    forAll(pairs_, i)
+    {
+        if (pairs_[i].valid)
+        {
+            pairs_[i].normal = kernels_[i].d;
+        }
+    }
+    stored_ = pairs_;
+    stepUpdates_ = updates_;
+    updates_ = 0;
+}
+
+
+void Foam::beamContactModel::restoreState()
+{
+    pairs_ = stored_;
+    updates_ = 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,175 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamContactModel.H"
+#include "postProcessingFile.H"
+#include "IOdictionary.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::beamContactModel::writeStep(const Time& runTime)
+{
+    if (!contactsFile_.valid())
+    {
+        contactsFile_ = postProcessingFile
+        (
+            runTime,
+            "contacts.dat",
+            "# Active contacts per converged step: cells from 0 along each"
+            " beam, xi in [-1, 1] in the cell, gap (m, < 0 penetrating),"
+            " normal force (N), force on beamA (N)\n"
+            "# time type beamA cellA xiA beamB cellB xiB gap force fx fy fz"
+        );
+        summaryFile_ = postProcessingFile
+        (
+            runTime,
+            "contactSummary.dat",
+            "# Per converged step: active contacts, smallest gap of the"
+            " active contacts (m; searchDistance if none), largest normal"
+            " force (N), multiplier updates\n"
+            "# time active minGap maxForce updates"
+        );
+    }
+
+    OFstream& os = contactsFile_();
+    os.precision(12);
+    label nActive = 0;
+    scalar minGap = searchDistance_;
+    scalar maxForce = 0;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        if (!p.active || !p.valid)
+        {
+            continue;
+        }
+        const pointContact& k = kernels_[i];
+        scalar xiA, xiB;
+        const label cA = curves_[p.beamA].cell(p.s, xiA);
+        const label cB = curves_[p.beamB].cell(p.u, xiB);
+        const scalar f = law_->force(k.gap, p.lambda);
+        os  << runTime.value() << " point "
+            << beams_[p.beamA].name() << ' ' << cA << ' ' << xiA << ' '
+            << beams_[p.beamB].name() << ' ' << cB << ' ' << xiB << ' '
+            << k.gap << ' ' << f << ' '
+            << k.F.x() << ' ' << k.F.y() << ' ' << k.F.z() << nl;
+        ++nActive;
+        minGap = min(minGap, k.gap);
+        maxForce = max(maxForce, f);
+    }
+    os.flush();
+
+    OFstream& sum = summaryFile_();
+    sum.precision(12);
+    sum << runTime.value() << ' ' << nActive << ' ' << minGap << ' '
+        << maxForce << ' ' << stepUpdates_ << endl;
+}
+
+
+void Foam::beamContactModel::writeState(const Time& runTime) const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            "contactState",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    const label n = pairs_.size();
+    wordList beamA(n), beamB(n);
+    scalarList s(n), u(n), lambda(n);
+    List<vector> normal(n);
+    boolList active(n);
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        beamA[i] = beams_[p.beamA].name();
+        beamB[i] = beams_[p.beamB].name();
+        s[i] = p.s;
+        u[i] = p.u;
+        normal[i] = p.normal;
+        lambda[i] = p.lambda;
+        active[i] = p.active;
+    }
+    state.add("beamA", beamA);
+    state.add("beamB", beamB);
+    state.add("s", s);
+    state.add("u", u);
+    state.add("normal", normal);
+    state.add("lambda", lambda);
+    state.add("active", active);
+    state.regIOobject::write();
+}
+
+
+void Foam::beamContactModel::readState(const Time& runTime)
+{
+    IOobject io
+    (
+        "contactState",
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+    const IOdictionary state(io);
+    const wordList beamA(state.get<wordList>("beamA"));
+    const wordList beamB(state.get<wordList>("beamB"));
+    const scalarList s(state.get<scalarList>("s"));
+    const scalarList u(state.get<scalarList>("u"));
+    const List<vector> normal(state.get<List<vector>>("normal"));
+    const scalarList lambda(state.get<scalarList>("lambda"));
+    const boolList active(state.get<boolList>("active"));
+
+    wordList names(beams_.size());
+    forAll(beams_, bi)
+    {
+        names[bi] = beams_[bi].name();
+    }
+    pairs_.clear();
+    forAll(beamA, i)
+    {
+        const label a = names.find(beamA[i]);
+        const label b = names.find(beamB[i]);
+        if (a < 0 || b < 0)
+        {
+            FatalIOErrorInFunction(state)
+                << "Contact state " << state.objectPath() << " names beam "
+                << (a < 0 ? beamA[i] : beamB[i]) << ", which is not in"
+                << " constant/beamProperties" << nl << exit(FatalIOError);
+        }
+        pairs_.append
+        (
+            contactPair
+            {
+                a, b, s[i], u[i], normal[i], lambda[i], active[i], true
+            }
+        );
+    }
+    evaluate();
+    stored_ = pairs_;
+}
+
+
+// ************************************************************************* //

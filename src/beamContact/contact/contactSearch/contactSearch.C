@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "contactSearch.H"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Grid coordinates of a point (offset from the grid origin)
+inline Foam::FixedList<Foam::label, 3> gridCell
+(
+    const Foam::point& p,
+    const Foam::point& origin,
+    const Foam::scalar spacing
+)
+{
+    Foam::FixedList<Foam::label, 3> c;
+    for (Foam::direction d = 0; d < 3; ++d)
+    {
+        c[d] = Foam::label(std::floor((p[d] - origin[d])/spacing));
+    }
+    return c;
+}
+
+//- One key for three grid coordinates of 21 bits each
+inline std::uint64_t key(const Foam::FixedList<Foam::label, 3>& c)
+{
+    return
+        (std::uint64_t(c[0]) << 42)
+      | (std::uint64_t(c[1]) << 21)
+      | std::uint64_t(c[2]);
+}
+
+inline bool overlap(const Foam::boundBox& a, const Foam::boundBox& b)
+{
+    for (Foam::direction d = 0; d < 3; ++d)
+    {
+        if (a.min()[d] > b.max()[d] || b.min()[d] > a.max()[d])
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+void Foam::contactSearch::overlappingPairs
+(
+    const UList<boundBox>& boxes,
+    const labelUList& group,
+    DynamicList<labelPair>& pairs
+)
+{
+    pairs.clear();
+    if (boxes.size() < 2)
+    {
+        return;
+    }
+
+    // Grid origin, and a spacing of the mean largest extent, but no finer
+    // than the whole extent / 2^20 (the key has 21 bits per direction)
+    boundBox all(boundBox::invertedBox);
+    scalar meanExtent = 0;
+    for (const boundBox& bb : boxes)
+    {
+        all.add(bb);
+        meanExtent += cmptMax(bb.span());
+    }
+    meanExtent /= boxes.size();
+    const scalar spacing =
+        max(meanExtent, max(cmptMax(all.span()), VSMALL)/(1 << 20));
+    const point& origin = all.min();
+
+    // (grid cell, box) entries
+    std::vector<std::pair<std::uint64_t, label>> entries;
+    entries.reserve(8*boxes.size());
+    forAll(boxes, i)
+    {
+        const FixedList<label, 3> lo = gridCell(boxes[i].min(), origin, spacing);
+        const FixedList<label, 3> hi = gridCell(boxes[i].max(), origin, spacing);
+        FixedList<label, 3> c;
+        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
+        {
+            for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
+            {
+                for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2])
+                {
+                    entries.emplace_back(key(c), i);
+                }
+            }
+        }
+    }
+    std::sort(entries.begin(), entries.end());
+
+    // Within each grid cell: every two boxes of different groups, reported
+    // by the cell of the lower corner of their intersection only
+    for (std::size_t first = 0; first < entries.size();)
+    {
+        std::size_t last = first + 1;
+        while (last < entries.size() && entries[last].first == entries[first].first)
+        {
+            ++last;
+        }
+        for (std::size_t a = first; a < last; ++a)
+        {
+            const label i = entries[a].second;
+            for (std::size_t b = a + 1; b < last; ++b)
+            {
+                const label j = entries[b].second;
+                if (group[i] == group[j] || !overlap(boxes[i], boxes[j]))
+                {
+                    continue;
+                }
+                const point corner(max(boxes[i].min(), boxes[j].min()));
+                if (key(gridCell(corner, origin, spacing)) == entries[first].first)
+                {
+                    pairs.append(labelPair(min(i, j), max(i, j)));
+                }
+            }
+        }
+        first = last;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::hermiteCentreline
+
+Description
+    C1 cubic Hermite curve through the current centre positions of a beam,
+    for contact detection and contact kinematics only (paper Sect. 4.2,
+    method.md section 4); never used in the beam balance.
+
+    Nodes j = 0 .. N+1: the start end node, the N cell centres and the end
+    node, at the reference arc lengths s_j = 0, h/2, 3h/2, ..., L - h/2, L
+    (h the cell length). The nodal tangents dr/ds are the derivatives of
+    the quadratic through the node and its two neighbours (one-sided at
+    the ends), so the curve is exact for quadratic centrelines and
+    segment k (between nodes k and k+1) is a fixed linear combination of
+    at most four nodes:
+
+        r(s) = sum_i N_i(s) p_i,   r' = sum_i N_i'(s) p_i,   ...
+
+    The weights N_i are C1 in s, sum to 1 and reproduce s (sum N_i s_i =
+    s): a force spread over the nodes with them keeps its resultant and its
+    moment, and moves smoothly with the point s. The cell parameter of the
+    paper is xi = (s - s_C)/(h/2) in [-1, 1] of the cell containing s.
+
+SourceFiles
+    hermiteCentreline.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef hermiteCentreline_H
+#define hermiteCentreline_H
+
+#include "vectorField.H"
+#include "scalarField.H"
+#include "FixedList.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class beam;
+
+/*---------------------------------------------------------------------------*\
+                      Class hermiteCentreline Declaration
+\*---------------------------------------------------------------------------*/
+
+class hermiteCentreline
+{
+public:
+
+    //- A point of the curve with the weights of the nodes it depends on
+    struct point
+    {
+        //- Position and derivatives with respect to s
+        vector r, dr, ddr;
+
+        //- First node and number of nodes (<= 4) of the weights
+        label first, size;
+
+        //- Weights of the nodes first .. first+size-1 and their
+        //- derivatives with respect to s
+        FixedList<scalar, 4> N, dN;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- Cell length and number of cells
+        scalar h_;
+        label nCells_;
+
+        //- Node parameters s_j (nCells + 2)
+        scalarField s_;
+
+        //- Tangent stencils: m_j = sum_k c_j[k] p_(start_j + k)
+        labelList stencilStart_;
+        List<FixedList<scalar, 3>> stencil_;
+
+        //- Current node positions and tangents
+        vectorField p_;
+        vectorField m_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a beam (reference parameters), positions from its
+        //- current state
+        explicit hermiteCentreline(const beam& b);
+
+
+    // Member Functions
+
+        //- Node positions and tangents from the current state of the beam
+        void update(const beam& b);
+
+        //- Reference length L
+        scalar length() const
+        {
+            return h_*nCells_;
+        }
+
+        scalar cellLength() const
+        {
+            return h_;
+        }
+
+        label nSegments() const
+        {
+            return nCells_ + 1;
+        }
+
+        //- Segment (0 .. nCells) containing s, s_k <= s < s_(k+1)
+        label segment(const scalar s) const;
+
+        //- Middle of segment k
+        scalar segmentMidpoint(const label k) const
+        {
+            return 0.5*(s_[k] + s_[k + 1]);
+        }
+
+        //- Cell containing s and its parameter xi in [-1, 1]
+        label cell(const scalar s, scalar& xi) const;
+
+        //- Position, derivatives and node weights at s (in [0, L])
+        void evaluate(const scalar s, point& pt) const;
+
+        //- Position at s
+        vector position(const scalar s) const;
+
+        //- Bounding box of segment k (the hull of its Bezier points)
+        boundBox segmentBox(const label k) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,191 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "pointContact.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The matrix of Eq. 23 (rows: q1 = D.rA', q2 = D.rB'; columns: s, u)
+void closestPointMatrix
+(
+    const Foam::hermiteCentreline::point& a,
+    const Foam::hermiteCentreline::point& b,
+    Foam::scalar H[2][2]
+)
+{
+    const Foam::vector D(a.r - b.r);
+    H[0][0] = (a.dr & a.dr) + (D & a.ddr);
+    H[0][1] = -(b.dr & a.dr);
+    H[1][0] = (a.dr & b.dr);
+    H[1][1] = -(b.dr & b.dr) + (D & b.ddr);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+bool Foam::pointContact::closestPoints
+(
+    const hermiteCentreline& A,
+    const hermiteCentreline& B,
+    scalar& s,
+    scalar& u
+)
+{
+    const scalar LA = A.length(), LB = B.length();
+    const scalar hA = A.cellLength(), hB = B.cellLength();
+    hermiteCentreline::point a, b;
+    scalar H[2][2];
+
+    for (label iter = 0; iter < 40; ++iter)
+    {
+        A.evaluate(s, a);
+        B.evaluate(u, b);
+        const vector D(a.r - b.r);
+        const scalar q1 = D & a.dr, q2 = D & b.dr;
+        closestPointMatrix(a, b, H);
+
+        const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
+        if (!(mag(det) > SMALL*magSqr(a.dr)*magSqr(b.dr)))
+        {
+            return false;
+        }
+        scalar ds = -(H[1][1]*q1 - H[0][1]*q2)/det;
+        scalar du = -(-H[1][0]*q1 + H[0][0]*q2)/det;
+
+        // At most a cell length per iteration
+        const scalar scale = max(mag(ds)/hA, mag(du)/hB);
+        if (scale > 1)
+        {
+            ds /= scale;
+            du /= scale;
+        }
+        const scalar sOld = s, uOld = u;
+        s = min(max(s + ds, scalar(0)), LA);
+        u = min(max(u + du, scalar(0)), LB);
+
+        if (mag(s - sOld) < 1e-13*hA && mag(u - uOld) < 1e-13*hB)
+        {
+            // A minimum of |D|^2 (not a saddle), strictly inside both
+            const scalar m00 = H[0][0], m11 = -H[1][1], m01 = H[0][1];
+            return
+                m00 > 0 && m00*m11 - m01*m01 > 0
+             && s > 0 && s < LA && u > 0 && u < LB;
+        }
+    }
+    return false;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pointContact::evaluate
+(
+    const hermiteCentreline& A,
+    const hermiteCentreline& B,
+    const scalar s,
+    const scalar u,
+    const scalar RA,
+    const scalar RB,
+    const vector& nRef
+)
+{
+    A.evaluate(s, a);
+    B.evaluate(u, b);
+
+    D = a.r - b.r;
+    dist = mag(D);
+    sigma = ((D & nRef) < 0) ? -1 : 1;
+    d = (dist > VSMALL) ? sigma*D/dist : nRef;
+    gap = sigma*dist - RA - RB;
+
+    nNodes = a.size + b.size;
+    for (label i = 0; i < a.size; ++i)
+    {
+        W[i] = a.N[i];
+        dW[i] = a.dN[i];
+    }
+    for (label k = 0; k < b.size; ++k)
+    {
+        W[a.size + k] = -b.N[k];
+        dW[a.size + k] = -b.dN[k];
+    }
+}
+
+
+Foam::scalar Foam::pointContact::sinAngle() const
+{
+    return mag(a.dr ^ b.dr)/max(mag(a.dr)*mag(b.dr), VSMALL);
+}
+
+
+void Foam::pointContact::forces
+(
+    const scalar f,
+    const scalar df,
+    const bool jac
+)
+{
+    F = f*d;
+    for (label i = 0; i < nNodes; ++i)
+    {
+        Fnode[i] = W[i]*F;
+    }
+    if (!jac)
+    {
+        return;
+    }
+
+    // Sensitivities of the closest points: H (ds, du) = -(b1, b2)
+    scalar H[2][2];
+    closestPointMatrix(a, b, H);
+    const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
+    const scalar Hi[2][2] =
+    {
+        {H[1][1]/det, -H[0][1]/det},
+        {-H[1][0]/det, H[0][0]/det}
+    };
+
+    // dF/dD: normal stiffness and rotation of the normal
+    const tensor dd(d*d);
+    const tensor K = df*dd + f/(sigma*max(dist, VSMALL))*(tensor::I - dd);
+
+    FixedList<vector, maxNodes> dsdp, dudp;
+    FixedList<tensor, maxNodes> dF;
+    for (label j = 0; j < nNodes; ++j)
+    {
+        const bool onA = (j < a.size);
+        const vector b1 = W[j]*a.dr + (onA ? dW[j]*D : Zero);
+        const vector b2 = W[j]*b.dr - (onA ? Zero : dW[j]*D);
+        dsdp[j] = -(Hi[0][0]*b1 + Hi[0][1]*b2);
+        dudp[j] = -(Hi[1][0]*b1 + Hi[1][1]*b2);
+
+        const tensor dD = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
+        dF[j] = K & dD;
+    }
+    for (label i = 0; i < nNodes; ++i)
+    {
+        const FixedList<vector, maxNodes>& dparam =
+            (i < a.size) ? dsdp : dudp;
+        for (label j = 0; j < nNodes; ++j)
+        {
+            dFnode[i][j] = W[i]*dF[j] + dW[i]*(F*dparam[j]);
+        }
+    }
+}
+
+
+// ************************************************************************* //

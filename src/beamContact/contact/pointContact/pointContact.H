@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::pointContact
+
+Description
+    Kernel of a point-to-point contact between two beams A and B (paper
+    Sect. 4.4.1): the closest points of their Hermite centrelines, the gap,
+    the normal and the contact force on the nodes of both curves with its
+    exact linearisation. Like beamFace, it holds only its result.
+
+    Closest points s (on A) and u (on B), Eqs. 14-15:
+        q1 = D . r_A' = 0,  q2 = D . r_B' = 0,  D = r_A(s) - r_B(u),
+    by Newton with the matrix of Eq. 23. Signed gap and normal (Eqs. 17-18
+    with the side kept): sigma = sign(D . n_ref), n_ref the normal of the
+    last converged step, d = sigma D/|D|, g = sigma |D| - R_A - R_B: an
+    iterate whose centrelines have crossed keeps being pushed back.
+
+    Force F = f(g) d on A and -F on B (Eq. 16), f from the constraint law.
+    It is spread over the curve nodes with the Hermite weights,
+    F_i = N_i(s) F on the nodes of A and -M_k(u) F on those of B: smooth in
+    the contact point (no jump when it crosses a cell face, where the
+    paper's force on the containing cell with its moment m_c jumps), with
+    the resultant F and the moment r_A(s) x F of the force at the point.
+
+    Linearisation with respect to the node positions p_j (all of A and B):
+    the closest-point conditions give H (ds, du) = -(b1, b2) with H the
+    matrix of Eq. 23, b1 = sum_j (W_j r_A' + [j in A] W_j' D) . dp_j,
+    b2 = sum_j (W_j r_B' - [j in B] W_j' D) . dp_j, W_j = N_j or -M_j.
+    Unlike the paper (which sets dw_xi = 0 in Eq. 22), the variation of the
+    curve derivative with the nodes is kept, so the tangent is exact.
+    dD_j = W_j I + r_A' (x) ds/dp_j - r_B' (x) du/dp_j,
+    dF/dp_j = [f' d (x) d + f/(sigma |D|) (I - d (x) d)] dD_j,
+    dF_i/dp_j = W_i dF/dp_j + W_i' F (x) (ds or du)/dp_j.
+
+SourceFiles
+    pointContact.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pointContact_H
+#define pointContact_H
+
+#include "hermiteCentreline.H"
+#include "tensor.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class pointContact Declaration
+\*---------------------------------------------------------------------------*/
+
+class pointContact
+{
+public:
+
+    //- Most nodes of the two curves a contact depends on
+    static const label maxNodes = 8;
+
+
+    // Public Data (the result)
+
+        //- The points on A and B
+        hermiteCentreline::point a, b;
+
+        //- D = r_A - r_B, |D|, orientation, normal and gap
+        vector D;
+        scalar dist;
+        scalar sigma;
+        vector d;
+        scalar gap;
+
+        //- Nodes: the first a.size are those of A (from a.first), then
+        //- b.size of B (from b.first); weights W (N_i, -M_k), dW/ds or du
+        label nNodes;
+        FixedList<scalar, maxNodes> W, dW;
+
+        //- Force F = f d on A, node forces and dF_i/dp_j
+        vector F;
+        FixedList<vector, maxNodes> Fnode;
+        FixedList<FixedList<tensor, maxNodes>, maxNodes> dFnode;
+
+
+    // Static Member Functions
+
+        //- Closest points of A and B by Newton from (s, u); true if it
+        //- converged with both strictly inside the curves
+        static bool closestPoints
+        (
+            const hermiteCentreline& A,
+            const hermiteCentreline& B,
+            scalar& s,
+            scalar& u
+        );
+
+
+    // Member Functions
+
+        //- Geometry at the closest points (s, u): gap, normal
+        void evaluate
+        (
+            const hermiteCentreline& A,
+            const hermiteCentreline& B,
+            const scalar s,
+            const scalar u,
+            const scalar RA,
+            const scalar RB,
+            const vector& nRef
+        );
+
+        //- Sine of the crossing angle of the tangents
+        scalar sinAngle() const;
+
+        //- Node forces for the force magnitude f and df/dg, and (if jac)
+        //- their derivatives
+        void forces(const scalar f, const scalar df, const bool jac);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
