@@ -6,26 +6,66 @@
 # rotations up to 0.5 rad per cell) under the full load (t = endTime) of
 # the curved 45-degree bend with its dead tip force, of the roll-up
 # cantilever with its end moment (dead-moment end reconstruction) and of
-# the cantilever with its follower tip force (load stiffness).
+# the cantilever with its follower tip force (load stiffness), and with
+# point contacts active (perpendicularBeams modified): a penetrating
+# crossing at 73 degrees with the contact point near a cell face on both
+# beams (xi about 0.8 and -0.8), and a crossing on the last half cell of a
+# beam whose end is free (the force folded onto the end cell through the
+# end node).
 # Cases in $BEAMCONTACT_RUN (default tests/run)/tangent_<case>.
 run="${BEAMCONTACT_RUN:-$(cd "$(dirname "$0")/../.." && pwd)/tests/run}"
 case "$run" in /*) ;; *) run="$PWD/$run" ;; esac
 cd "$(dirname "$0")/../.." || exit 1
 source bin/tutorialFunctions
 status=0
-for c in arcCantilever rollUp followerLoad
+
+# contactCase <name> <beam2 start> <beam2 direction> [free]: the
+# perpendicular beams with beam2 moved and turned; 'free' frees the end of
+# beam1
+contactCase()
+{
+    local dir=$run/tangent_$1
+    rm -rf "$dir" && mkdir -p "$dir"
+    cp -r tutorials/pointContact/perpendicularBeams/{0,constant,system} "$dir"
+    rm -rf "$dir/constant/polyMesh"
+    sed -i "s/start       (0 1.1284e-2 -0.5);/start       $2;/; s/direction   (0 0 1);/direction   $3;/" \
+        "$dir/constant/beamProperties"
+    if [ "${4:-}" = free ]
+    then
+        python3 - "$dir" <<'PYEOF'
+import re, sys
+for field in ("W", "Theta"):
+    path = sys.argv[1] + "/0/" + field
+    text = open(path).read()
+    text = re.sub(r"beam1_end\s*\{[^}]*\}", "beam1_end { type free; }", text)
+    open(path, "w").write(text)
+PYEOF
+    fi
+}
+contactCase contactCrossing "(0.013 1.05e-2 -0.5)" "(0.3 0 1)"
+contactCase contactFreeEnd "(0.44 1.05e-2 -0.5)" "(0.1 0 1)" free
+
+for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd
 do
     dir=$run/tangent_$c
-    rm -rf "$dir" && mkdir -p "$dir"
-    cp -r tutorials/beams/$c/{0,constant,system} "$dir"
-    rm -rf "$dir/constant/polyMesh"
+    if [ ! -d "$dir" ]
+    then
+        mkdir -p "$dir"
+        cp -r tutorials/beams/$c/{0,constant,system} "$dir"
+        rm -rf "$dir/constant/polyMesh"
+    fi
     (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL  $c: beamMesh failed (see $dir/log.beamMesh)"; status=1; continue; }
-    scale=1
+    scale=1 rotation=0.5 time=()
     [ $c = rollUp ] && scale=0.1
-    if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation 0.5 2>&1)
+    case $c in contact*) scale=2e-3 rotation=0.05 time=(-time 0) ;; esac
+    if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation $rotation "${time[@]}" 2>&1)
     then
         blocks=$(echo "$out" | sed -n 's/^\(d[nm]\/d[a-z]*\):.*relative difference = \(.*\)/\1 \2/p' | tr '\n' ',' | sed 's/,$//; s/,/, /g')
-        echo "ok    $c: $(echo "$out" | grep 'largest relative difference') (per block kind, each against its own largest entry: $blocks)"
+        contacts=$(echo "$out" | sed -n 's/^active contacts: //p')
+        case $c in contact*)
+            [ "${contacts:-0}" -ge 1 ] || { echo "FAIL  $c: no active contact"; status=1; continue; } ;;
+        esac
+        echo "ok    $c: $(echo "$out" | grep 'largest relative difference')${contacts:+, $contacts active contact(s)} (per block kind, each against its own largest entry: $blocks)"
     else
         echo "FAIL  $c: $(echo "$out" | tail -3)"
         status=1

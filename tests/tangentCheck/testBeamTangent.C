@@ -62,6 +62,10 @@ int main(int argc, char *argv[])
 
     // Assembled Jacobian (dense copy)
     const beamSystem& sys = model.assemble(t, true);
+    if (model.contact().valid())
+    {
+        Info<< "active contacts: " << model.contact()->nActive() << nl;
+    }
     scalarSquareMatrix J(n, Zero);
     forAll(sys.blocks(), bi)
     {
@@ -145,10 +149,14 @@ int main(int argc, char *argv[])
     }
     Info<< "largest relative difference = " << rel << nl;
 
+    // A FatalError, not a return value: Debian's libOpenFOAM ends main
+    // through argList's destructor with UPstream::exit(0), so main's
+    // return value is lost
     if (!(rel < tol))
     {
-        Info<< "FAILED: relative difference above " << tol << nl;
-        return 1;
+        FatalErrorInFunction
+            << "FAILED: relative difference " << rel << " above " << tol
+            << nl << exit(FatalError);
     }
     Info<< "PASSED (tolerance " << tol << ")" << nl;
     return 0;

@@ -129,6 +129,12 @@ public:
             return properties_;
         }
 
+        //- The contact model (invalid if the case has none)
+        const autoPtr<beamContactModel>& contact() const
+        {
+            return contact_;
+        }
+
         //- Residual and (if jac) Jacobian of all beams and contacts at
         //- time t
         beamSystem& assemble(const scalar t, const bool jac = true)

@@ -311,6 +311,17 @@ void Foam::beamContactModel::addTo(beamSystem& system, const bool jac)
 }
 
 
+Foam::label Foam::beamContactModel::nActive() const
+{
+    label n = 0;
+    for (const contactPair& p : pairs_)
+    {
+        n += (p.active && p.valid);
+    }
+    return n;
+}
+
+
 void Foam::beamContactModel::cellValues
 (
     vectorField& force,

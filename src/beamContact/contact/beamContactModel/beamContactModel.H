@@ -230,6 +230,9 @@ public:
         //- the node forces, for the output)
         void addTo(beamSystem& system, const bool jac);
 
+        //- Number of active contacts
+        label nActive() const;
+
         //- Is the active set updated at every iteration?
         bool everyIteration() const
         {
