@@ -213,7 +213,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     if (contact_.valid())
     {
         contact_->readState(mesh.time());
-        contact_->updateActiveSet();
+        contact_->updateActiveSet(true);
     }
     storeState();
 }
@@ -243,7 +243,7 @@ Foam::beamSystem& Foam::beamModel::assemble
          || (iteration > 2 && contact_->everyIteration())
         )
         {
-            contact_->updateActiveSet();
+            contact_->updateActiveSet(false);
         }
         contact_->updateMultipliersInside(iteration);
         contact_->addTo(system_, jac);
@@ -256,7 +256,10 @@ bool Foam::beamModel::contactChanged()
 {
     return
         contact_.valid()
-     && (contact_->updateActiveSet() || contact_->updateMultipliersNested());
+     && (
+            contact_->updateActiveSet(true)
+         || contact_->updateMultipliersNested()
+        );
 }
 
 

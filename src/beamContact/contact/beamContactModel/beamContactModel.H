@@ -23,12 +23,17 @@ Description
     converged step (its side: the gap is signed), its multiplier and
     whether it is active.
 
-    Active set. With search everyStep, the set is updated once after the
-    first (predictor) Newton iteration of a step and then fixed; when
-    Newton has converged it is checked again (search for new pairs, law
-    active()); if it changed, Newton continues from there. With search
-    everyIteration the set is updated before every assembly and a step
-    converges only with an unchanged set. A pair found by the search
+    Active set. With search everyStep, the search runs once after the
+    first (predictor) Newton iteration of a step and adds the pairs that
+    the law makes active; the set is then fixed. When Newton has converged
+    the set is checked again: new pairs are added and active pairs that
+    the law no longer holds (a penalty contact that would pull) are
+    released; if the set changed, Newton continues from there. A contact is
+    never released on an iterate that is not converged, which is what made
+    plain re-detection chatter. With search everyIteration the search adds
+    new pairs before every assembly from the second iteration on (for
+    beams that move far within a step), with the same check at
+    convergence. A pair found by the search
     (broad phase: contactSearch over the bounding boxes of all Hermite
     segments grown by the radius and searchDistance/2; narrow phase:
     pointContact::closestPoints from the segment midpoints) is new unless
@@ -239,8 +244,11 @@ public:
             return everyIteration_;
         }
 
-        //- Update the active set (search, law); true if it changed
-        bool updateActiveSet();
+        //- Update the active set: search, and add the pairs the law makes
+        //- active; with release, also remove those it makes inactive
+        //- (only a converged state tells that a contact pulls). True if
+        //- the set changed
+        bool updateActiveSet(const bool release);
 
         //- Augmented Lagrangian inside Newton: update the multipliers of
         //- the active pairs from the last evaluation (iteration >= 3)

@@ -120,7 +120,7 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::beamContactModel::updateActiveSet()
+bool Foam::beamContactModel::updateActiveSet(const bool release)
 {
     bool changed = false;
 
@@ -137,7 +137,8 @@ bool Foam::beamContactModel::updateActiveSet()
             changed = changed || p.active;
             continue;
         }
-        const bool active = law_->active(kernels_[i].gap, p.lambda);
+        const bool active =
+            law_->active(kernels_[i].gap, p.lambda) || (p.active && !release);
         changed = changed || (active != p.active);
         p.active = active;
         if (!active && law_->multipliers())
