@@ -37,8 +37,9 @@ Description
     (broad phase: contactSearch over the bounding boxes of all Hermite
     segments grown by the radius and searchDistance/2; narrow phase:
     pointContact::closestPoints from the segment midpoints) is new unless
-    a tracked pair of the same two beams has its points on the same two
-    segments, so a contact on a cell face or a segment end is counted once.
+    a tracked pair of the same two beams has the same points (within 1e-6
+    of a cell length), so a contact found from several segment pairs, on a
+    cell face or on a segment end, is counted once.
 
     Force on the cells: the node forces of pointContact go to the cells
     whose centres they are; a force on an end node goes to the end cell
@@ -207,8 +208,9 @@ private:
             label& end
         ) const;
 
-        //- Segment-pair key of a pair (for counting a contact once)
-        FixedList<label, 4> key(const contactPair& p) const;
+        //- Are p and q the same contact (same beams, points within 1e-6
+        //- of a cell length)?
+        bool sameContact(const contactPair& p, const contactPair& q) const;
 
         //- New pairs of the broad and narrow phase
         void search(DynamicList<contactPair>& found) const;

@@ -12,23 +12,20 @@ License
 
 #include "beamContactModel.H"
 #include "contactSearch.H"
-#include "HashSet.H"
 #include "StringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::FixedList<Foam::label, 4> Foam::beamContactModel::key
+bool Foam::beamContactModel::sameContact
 (
-    const contactPair& p
+    const contactPair& p,
+    const contactPair& q
 ) const
 {
-    return FixedList<label, 4>
-    ({
-        p.beamA,
-        p.beamB,
-        curves_[p.beamA].segment(p.s),
-        curves_[p.beamB].segment(p.u)
-    });
+    return
+        p.beamA == q.beamA && p.beamB == q.beamB
+     && mag(p.s - q.s) < 1e-6*curves_[p.beamA].cellLength()
+     && mag(p.u - q.u) < 1e-6*curves_[p.beamB].cellLength();
 }
 
 
@@ -125,14 +122,25 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     bool changed = false;
 
     // Tracked pairs: drop those lost (off a beam end, angle too small) or
-    // now farther than the search distance, and duplicates
-    HashSet<FixedList<label, 4>, Hash<FixedList<label, 4>>> keys;
+    // now farther than the search distance, and duplicates (two tracked
+    // pairs that have converged to the same points)
     DynamicList<contactPair> kept(pairs_.size());
+    const auto known = [&](const contactPair& p)
+    {
+        for (const contactPair& q : kept)
+        {
+            if (sameContact(p, q))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
         const bool far = !p.valid || kernels_[i].gap > searchDistance_;
-        if ((far && p.lambda == 0) || !p.valid || !keys.insert(key(p)))
+        if ((far && p.lambda == 0) || !p.valid || known(p))
         {
             changed = changed || p.active;
             continue;
@@ -153,7 +161,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     search(found);
     for (const contactPair& p : found)
     {
-        if (keys.insert(key(p)))
+        if (!known(p))
         {
             changed = changed || p.active;
             kept.append(p);
