@@ -12,6 +12,11 @@ License
 
 #include "beamSystem.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+Foam::label Foam::beamSystem::versions_ = 0;
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beamSystem::beamSystem(const label nCells)
@@ -22,7 +27,8 @@ Foam::beamSystem::beamSystem(const label nCells)
     positions_(),
     blocks_(),
     index_(4*nCells),
-    patternChanged_(true)
+    used_(),
+    patternVersion_(++versions_)
 {}
 
 
@@ -39,6 +45,36 @@ void Foam::beamSystem::reset()
         b.mw = Zero;
         b.mpsi = Zero;
     }
+    used_ = false;
+}
+
+
+void Foam::beamSystem::compact()
+{
+    label n = 0;
+    forAll(blocks_, i)
+    {
+        if (used_[i])
+        {
+            positions_[n] = positions_[i];
+            blocks_[n] = blocks_[i];
+            used_[n] = true;
+            ++n;
+        }
+    }
+    if (n == blocks_.size())
+    {
+        return;
+    }
+    positions_.setSize(n);
+    blocks_.setSize(n);
+    used_.setSize(n);
+    index_.clear();
+    forAll(positions_, i)
+    {
+        index_.insert(positions_[i], i);
+    }
+    patternVersion_ = ++versions_;
 }
 
 
@@ -52,13 +88,15 @@ Foam::beamSystem::block& Foam::beamSystem::operator()
     auto iter = index_.cfind(key);
     if (iter.found())
     {
+        used_[*iter] = true;
         return blocks_[*iter];
     }
 
     index_.insert(key, blocks_.size());
     positions_.append(key);
     blocks_.append(block{Zero, Zero, Zero, Zero});
-    patternChanged_ = true;
+    used_.append(true);
+    patternVersion_ = ++versions_;
     return blocks_.last();
 }
 

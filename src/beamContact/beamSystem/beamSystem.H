@@ -18,8 +18,13 @@ Description
 
     Beams add face blocks between neighbouring cells; contact models add
     blocks between cells of different beams through the same interface
-    (addResidual, block). The block pattern only grows, so a linear solver
-    may keep its symbolic factorisation while patternChanged() is false.
+    (addResidual, block). Every change of the block pattern (a block
+    inserted, or blocks removed by compact()) increments patternVersion(): a
+    linear solver keeps its symbolic factorisation while the version is the
+    one it analysed, whatever the number of blocks. Contact blocks move
+    with sliding contacts; compact() drops the blocks that the last
+    assembly did not touch, so that the pattern follows the contacts
+    instead of growing with every cell a contact has ever visited.
 
 SourceFiles
     beamSystem.C
@@ -74,8 +79,15 @@ private:
         //- Position to block index
         HashTable<label, labelPair, labelPair::Hash<>> index_;
 
-        //- Has the pattern grown since the last clearPatternChanged?
-        bool patternChanged_;
+        //- Was the block touched since the last reset?
+        DynamicList<bool> used_;
+
+        //- Pattern version: a new one from versions_ at every change
+        label patternVersion_;
+
+        //- Last version given to any system (versions are unique across
+        //- systems, so a solver used with two systems cannot mix them up)
+        static label versions_;
 
 
 public:
@@ -90,6 +102,9 @@ public:
 
         //- Zero residuals and block values (keeps the pattern)
         void reset();
+
+        //- Remove the blocks not touched since the last reset
+        void compact();
 
         label nCells() const
         {
@@ -129,14 +144,12 @@ public:
         //- Euclidean norm of the residual
         scalar residualNorm() const;
 
-        bool patternChanged() const
+        //- Version of the block pattern: a new value at every insertion or
+        //- removal of blocks, never one of an earlier pattern or of
+        //- another system
+        label patternVersion() const
         {
-            return patternChanged_;
-        }
-
-        void clearPatternChanged()
-        {
-            patternChanged_ = false;
+            return patternVersion_;
         }
 };
 

@@ -99,6 +99,11 @@ bool Foam::newtonSolver::solve
             iterations_
         );
         residual_ = system.residualNorm();
+        if (iterations_ == 1)
+        {
+            // Drop the blocks of contacts gone since the last step
+            system.compact();
+        }
         assemblyTime_ += timer_.timeIncrement();
 
         const bool solved = linearSolver_->solve(system, dw_, dpsi_);

@@ -12,13 +12,15 @@ License
 
 #include "blockLU.H"
 #include "denseBlocks.H"
-#include "bandCompression.H"
 #include "addToRunTimeSelectionTable.H"
+#include "labelList.H"
+#include "ListOps.H"
 
 #include <queue>
 #include <vector>
 #include <functional>
 #include <algorithm>
+#include <iterator>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -30,6 +32,73 @@ namespace beamLinearSolvers
     addToRunTimeSelectionTable(beamLinearSolver, blockLU, dictionary);
 }
 }
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Minimum-degree elimination order of a symmetric graph, on the explicit
+//- elimination graph (eliminating a node joins its neighbours to a
+//- clique). A chain of cells is eliminated from its ends without fill;
+//- crossing beams (contact blocks) are taken apart much like nested
+//- dissection instead of widening a band as Cuthill-McKee does
+Foam::labelList minimumDegree(const Foam::labelListList& adjacent)
+{
+    using Foam::label;
+    const label n = adjacent.size();
+    std::vector<std::vector<label>> graph(n);
+    typedef std::pair<label, label> entry;
+    std::priority_queue<entry, std::vector<entry>, std::greater<entry>> heap;
+    for (label i = 0; i < n; ++i)
+    {
+        graph[i].assign(adjacent[i].begin(), adjacent[i].end());
+        heap.push(entry(graph[i].size(), i));
+    }
+
+    Foam::labelList order(n);
+    std::vector<bool> eliminated(n, false);
+    std::vector<label> merged;
+    label next = 0;
+    while (next < n)
+    {
+        const entry top = heap.top();
+        heap.pop();
+        const label v = top.second;
+        if (eliminated[v] || top.first != label(graph[v].size()))
+        {
+            continue;
+        }
+        order[next++] = v;
+        eliminated[v] = true;
+
+        const std::vector<label> clique(std::move(graph[v]));
+        for (const label u : clique)
+        {
+            // Neighbours of u: its own and the clique, without u and v
+            merged.clear();
+            std::set_union
+            (
+                graph[u].begin(), graph[u].end(),
+                clique.begin(), clique.end(),
+                std::back_inserter(merged)
+            );
+            graph[u].clear();
+            for (const label w : merged)
+            {
+                if (w != u && w != v)
+                {
+                    graph[u].push_back(w);
+                }
+            }
+            heap.push(entry(graph[u].size(), u));
+        }
+    }
+    return order;
+}
+
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -62,7 +131,7 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         }
     }
 
-    order_ = bandCompression(cellCells);
+    order_ = minimumDegree(cellCells);
     labelList rank(n);
     forAll(order_, i)
     {
@@ -154,7 +223,7 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     slotOfColumn_.setSize(n);
     slotOfColumn_ = -1;
     x_.setSize(6*n);
-    nAnalysed_ = pos.size();
+    analysedVersion_ = system.patternVersion();
 
     if (debug)
     {
@@ -238,7 +307,7 @@ bool Foam::beamLinearSolvers::blockLU::factorise()
 Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
 :
     beamLinearSolver(),
-    nAnalysed_(-1)
+    analysedVersion_(-1)
 {}
 
 
@@ -253,12 +322,9 @@ bool Foam::beamLinearSolvers::blockLU::solve
 {
     const label n = system.nCells();
 
-    // The pattern only grows, so a changed number of blocks is a changed
-    // pattern (also when another user has cleared patternChanged)
-    if (nAnalysed_ != system.blocks().size() || diag_.size() != n)
+    if (analysedVersion_ != system.patternVersion() || diag_.size() != n)
     {
         analyse(system);
-        system.clearPatternChanged();
     }
 
     scatter(system);

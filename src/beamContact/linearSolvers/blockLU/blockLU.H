@@ -14,9 +14,11 @@ Class
 Description
     Sparse direct LU factorisation in 6x6 blocks, one block row per cell.
 
-    The cells are renumbered by Cuthill-McKee (OpenFOAM's bandCompression)
-    on the symmetrised block graph; the fill-in pattern of the factors is
-    computed once and kept while the block pattern does not change. The
+    The cells are ordered by minimum degree on the symmetrised block graph
+    (no fill for chains of cells; for beams coupled by contacts far less
+    fill than a Cuthill-McKee band); the fill-in pattern of the factors is
+    computed once and kept while the pattern version of the system does
+    not change. The
     numeric factorisation is row-oriented block Gaussian elimination with
     partial pivoting inside each 6x6 diagonal block (no pivoting between
     cells), so it suits the beam tangent, whose diagonal blocks carry the
@@ -60,8 +62,8 @@ class blockLU
 {
     // Private Data
 
-        //- Number of system blocks the pattern was analysed for
-        label nAnalysed_;
+        //- Pattern version of the system the pattern was analysed for
+        label analysedVersion_;
 
         //- Cell of each position in the elimination order
         labelList order_;

@@ -35,7 +35,7 @@ struct Foam::beamLinearSolvers::sparseLU::eigenData
     matrix A;
     std::vector<Eigen::Triplet<double, int>> triplets;
     Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
-    Foam::label nAnalysed = -1;
+    Foam::label analysedVersion = -1;
 };
 
 
@@ -98,10 +98,9 @@ bool Foam::beamLinearSolvers::sparseLU::solve
         }
     }
 
-    // The pattern only grows, so a changed number of blocks is a changed
-    // pattern (also when another user has cleared patternChanged)
+    // A new analysis for every new pattern version
     const bool newPattern =
-        d.A.rows() != n || d.nAnalysed != system.blocks().size();
+        d.A.rows() != n || d.analysedVersion != system.patternVersion();
     if (newPattern)
     {
         d.A.resize(n, n);
@@ -112,8 +111,7 @@ bool Foam::beamLinearSolvers::sparseLU::solve
     if (newPattern)
     {
         d.lu.analyzePattern(d.A);
-        d.nAnalysed = system.blocks().size();
-        system.clearPatternChanged();
+        d.analysedVersion = system.patternVersion();
     }
     d.lu.factorize(d.A);
 
