@@ -139,6 +139,11 @@ public:
         //- Multiplier (augmented Lagrangian)
         scalar lambda;
 
+        //- Multiplier and gap of the previous nested update in this step
+        //- (lambdaOld < 0: none yet), and the last secant dg/dlambda (0:
+        //- none yet)
+        scalar lambdaOld, gapOld, slope;
+
         bool active;
 
         //- Were the closest points found in the last evaluation?

@@ -105,7 +105,7 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
             (
                 contactPair
                 {
-                    beamOf[i], beamOf[j], s, u, k.d, 0,
+                    beamOf[i], beamOf[j], s, u, k.d, 0, -1, 0, 0,
                     law_->active(k.gap, 0), true
                 }
             );
@@ -152,6 +152,8 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         if (!active && law_->multipliers())
         {
             p.lambda = 0;
+            p.lambdaOld = -1;
+            p.slope = 0;
         }
         kept.append(p);
     }
@@ -178,7 +180,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
 
 void Foam::beamContactModel::updateMultipliersInside(const label iteration)
 {
-    if (!law_->multipliers() || !law_->insideNewton() || iteration < 3)
+    if
+    (
+        !law_->multipliers() || !law_->insideNewton() || iteration < 3
+     || updates_ >= law_->maxUpdates()
+    )
     {
         return;
     }
@@ -219,13 +225,34 @@ bool Foam::beamContactModel::updateMultipliersNested()
         // Not converged until the gaps are: Newton goes on updating
         return true;
     }
+    // Eq. 35, lambda <- lambda - p_n g, assumes dg/dlambda = 1/p_n (a rigid
+    // structure) and contracts only by K/(K + p_n) per update (K the
+    // stiffness of the structure at the contact, often >> p_n). The update
+    // is lambda <- lambda - g/slope with the secant slope of the last two
+    // (lambda, g) of the contact in this step, else the slope of its last
+    // step, else 1/p_n (Eq. 35): the same fixed point g = 0, reached in a
+    // few updates
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
-        if (p.active && p.valid)
+        if (!p.active || !p.valid)
         {
-            p.lambda = law_->updated(kernels_[i].gap, p.lambda);
+            continue;
         }
+        const scalar g = kernels_[i].gap;
+        if (p.lambdaOld >= 0 && p.lambda != p.lambdaOld)
+        {
+            const scalar slope = (g - p.gapOld)/(p.lambda - p.lambdaOld);
+            if (slope > 0)
+            {
+                p.slope = slope;
+            }
+        }
+        const scalar slope =
+            (p.slope > 0) ? p.slope : 1/law_->penalty();
+        p.lambdaOld = p.lambda;
+        p.gapOld = g;
+        p.lambda = max(scalar(0), p.lambda - g/slope);
     }
     ++updates_;
     return true;
@@ -266,6 +293,7 @@ void Foam::beamContactModel::storeState()
         {
             pairs_[i].normal = kernels_[i].d;
         }
+        pairs_[i].lambdaOld = -1;
     }
     stored_ = pairs_;
     stepUpdates_ = updates_;

@@ -92,7 +92,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     );
     const label n = pairs_.size();
     wordList beamA(n), beamB(n);
-    scalarList s(n), u(n), lambda(n);
+    scalarList s(n), u(n), lambda(n), slope(n);
     List<vector> normal(n);
     boolList active(n);
     forAll(pairs_, i)
@@ -104,6 +104,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
         u[i] = p.u;
         normal[i] = p.normal;
         lambda[i] = p.lambda;
+        slope[i] = p.slope;
         active[i] = p.active;
     }
     state.add("beamA", beamA);
@@ -112,6 +113,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("u", u);
     state.add("normal", normal);
     state.add("lambda", lambda);
+    state.add("slope", slope);
     state.add("active", active);
     state.regIOobject::write();
 }
@@ -140,6 +142,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
     const scalarList u(state.get<scalarList>("u"));
     const List<vector> normal(state.get<List<vector>>("normal"));
     const scalarList lambda(state.get<scalarList>("lambda"));
+    const scalarList slope(state.get<scalarList>("slope"));
     const boolList active(state.get<boolList>("active"));
 
     wordList names(beams_.size());
@@ -163,7 +166,8 @@ void Foam::beamContactModel::readState(const Time& runTime)
         (
             contactPair
             {
-                a, b, s[i], u[i], normal[i], lambda[i], active[i], true
+                a, b, s[i], u[i], normal[i], lambda[i], -1, 0, slope[i],
+                active[i], true
             }
         );
     }
