@@ -103,12 +103,27 @@ Foam::beamSystem::block& Foam::beamSystem::operator()
 
 Foam::scalar Foam::beamSystem::residualNorm() const
 {
+    // Scaled by the largest component: no overflow for huge residuals of
+    // a diverging iterate (inf or nan if a component is)
+    scalar scale = 0;
+    forAll(Rn_, i)
+    {
+        scale = max(scale, max(cmptMax(cmptMag(Rn_[i])), cmptMax(cmptMag(Rm_[i]))));
+        if (!(scale < GREAT))
+        {
+            return scale;
+        }
+    }
+    if (scale == 0)
+    {
+        return 0;
+    }
     scalar sum = 0;
     forAll(Rn_, i)
     {
-        sum += magSqr(Rn_[i]) + magSqr(Rm_[i]);
+        sum += magSqr(Rn_[i]/scale) + magSqr(Rm_[i]/scale);
     }
-    return ::sqrt(sum);
+    return scale*::sqrt(sum);
 }
 
 

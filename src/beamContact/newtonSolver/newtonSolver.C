@@ -15,6 +15,8 @@ License
 #include "postProcessingFile.H"
 #include "StringStream.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -27,6 +29,14 @@ namespace
             sum += Foam::magSqr(x);
         }
         return ::sqrt(sum);
+    }
+
+    void scale(Foam::UList<Foam::vector>& v, const Foam::scalar f)
+    {
+        for (Foam::vector& x : v)
+        {
+            x *= f;
+        }
     }
 }
 
@@ -62,6 +72,7 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     residual_(0),
     correction_(0),
     singular_(false),
+    diverged_(false),
     passThrough_(),
     timer_(),
     assemblyTime_(0),
@@ -87,7 +98,22 @@ bool Foam::newtonSolver::solve
 )
 {
     singular_ = false;
+    diverged_ = false;
     passThrough_.clear();
+
+    // A correction beyond 100 times the longest beam (or 1e3 rad) is
+    // divergence, not a Newton step
+    scalar Lmax = 0;
+    for (const beam& b : model.beams())
+    {
+        Lmax = max(Lmax, b.length());
+    }
+
+    // Residual of the last iteration after which no set or multiplier
+    // changed (the line search compares with it)
+    scalar lastResidual = GREAT;
+    label halvings = 0;
+
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
@@ -106,6 +132,34 @@ bool Foam::newtonSolver::solve
         }
         assemblyTime_ += timer_.timeIncrement();
 
+        // Line search: a correction that raised |R| tenfold (or to a
+        // non-finite value) is halved, up to 10 times, before Newton goes on
+        if
+        (
+            iterations_ > 2 && halvings < 10
+         && !(residual_ < 10*lastResidual)
+        )
+        {
+            // Take back half of the last correction (rotations: exp(-a/2)
+            // exp(a) = exp(a/2))
+            scale(dw_, -0.5);
+            scale(dpsi_, -0.5);
+            model.correct(dw_, dpsi_);
+            scale(dw_, -1);
+            scale(dpsi_, -1);
+            ++halvings;
+            Info<< "    Newton iteration " << iterations_ << ": |R| = "
+                << residual_ << ", correction halved" << nl;
+            continue;
+        }
+        if (!std::isfinite(residual_))
+        {
+            diverged_ = true;
+            return false;
+        }
+        halvings = 0;
+        lastResidual = residual_;
+
         const bool solved = linearSolver_->solve(system, dw_, dpsi_);
         solveTime_ += timer_.timeIncrement();
         if (!solved)
@@ -123,6 +177,11 @@ bool Foam::newtonSolver::solve
         const scalar dwNorm = norm(dw_);
         const scalar dpsiNorm = norm(dpsi_);
         correction_ = max(dwNorm, dpsiNorm);
+        if (!(dwNorm < 100*Lmax && dpsiNorm < 1e3))
+        {
+            diverged_ = true;
+            return false;
+        }
 
         // Six digits, whatever the writePrecision of the output
         const label precision = Info().precision(6);
@@ -142,13 +201,18 @@ bool Foam::newtonSolver::solve
             // converged while an end rotation under its moment is not, or
             // while the contact active set or multipliers change
             model.assemble(t, false);
-            const bool converged =
-                model.endsConverged() && !model.contactChanged();
+            const bool ends = model.endsConverged();
+            const bool changed = ends && model.contactChanged();
             assemblyTime_ += timer_.timeIncrement();
-            if (converged)
+            if (ends && !changed)
             {
                 passThrough_ = model.contactPassThrough(t);
                 return passThrough_.empty();
+            }
+            if (changed)
+            {
+                // A new active set or new multipliers: |R| jumps
+                lastResidual = GREAT;
             }
         }
     }
@@ -163,6 +227,12 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
     if (!passThrough_.empty())
     {
         os  << passThrough_.c_str();
+    }
+    else if (diverged_)
+    {
+        os  << "Newton diverged at time " << time << ", iteration "
+            << iterations_ << " (|R| = " << residual_ << ", |phi| = "
+            << correction_ << ").";
     }
     else if (singular_)
     {
