@@ -25,9 +25,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "beamLinearSolver.H"
-#include "scalarList.H"
-#include "testTools.H"
+#include "linearSolverTestTools.H"
 
 #include <catch2/catch.hpp>
 
@@ -39,114 +37,17 @@ using namespace Foam::unitTest;
 namespace
 {
 
-//- Entry (i, j) of a 6x6 block
-scalar& entry(beamSystem::block& b, const int i, const int j)
-{
-    tensor& t = (i < 3 ? (j < 3 ? b.nw : b.npsi) : (j < 3 ? b.mw : b.mpsi));
-    return t.component(3*(i % 3) + (j % 3));
-}
-
-
-//- Row scale: force rows stiff, moment rows soft
-scalar rowScale(const int i)
-{
-    return i < 3 ? 1e8 : 1e2;
-}
-
-
-//- Random block of the given scale pattern; a diagonal block is made
-//- dominant like a cell's own stiffness
-void randomBlock(beamSystem& sys, Random& rnd, label r, label c)
-{
-    beamSystem::block& b = sys(r, c);
-    for (int i = 0; i < 6; ++i)
-    {
-        for (int j = 0; j < 6; ++j)
-        {
-            entry(b, i, j) =
-                rowScale(i)*(rnd.position<scalar>(-1, 1)
-              + (r == c && i == j ? 8 : 0));
-        }
-    }
-}
-
-
-//- Two chains of n cells (cells 0..n-1 and n..2n-1) and blocks between
-//- cells of different chains
+//- Two chains of n cells (cells 0..n-1 and n..2n-1), blocks between
+//- cells of different chains (contact) and random residuals
 void fillSystem(beamSystem& sys, Random& rnd, const label n)
 {
-    for (label chain = 0; chain < 2; ++chain)
-    {
-        for (label i = 0; i < n; ++i)
-        {
-            const label c = chain*n + i;
-            randomBlock(sys, rnd, c, c);
-            if (i > 0)
-            {
-                randomBlock(sys, rnd, c, c - 1);
-                randomBlock(sys, rnd, c - 1, c);
-            }
-        }
-    }
+    fillChains(sys, rnd, n);
     for (const label i : {2, 7, 11})
     {
         randomBlock(sys, rnd, i, 2*n - 1 - i);
         randomBlock(sys, rnd, 2*n - 1 - i, i);
     }
-    for (label c = 0; c < 2*n; ++c)
-    {
-        sys.addResidual
-        (
-            c, 1e3*randomVector(rnd, 1), randomVector(rnd, 1)
-        );
-    }
-}
-
-
-//- Normwise backward error |J x + R|_inf / (|J|_inf |x|_inf + |R|_inf)
-scalar backwardError
-(
-    const beamSystem& sys,
-    const List<vector>& dw,
-    const List<vector>& dpsi
-)
-{
-    List<vector> rn(sys.Rn());
-    List<vector> rm(sys.Rm());
-    scalarList rowSum(sys.nCells(), scalar(0));
-    forAll(sys.blocks(), bi)
-    {
-        const label r = sys.positions()[bi].first();
-        const label c = sys.positions()[bi].second();
-        const beamSystem::block& b = sys.blocks()[bi];
-        rn[r] += (b.nw & dw[c]) + (b.npsi & dpsi[c]);
-        rm[r] += (b.mw & dw[c]) + (b.mpsi & dpsi[c]);
-        for (const tensor* t : {&b.nw, &b.npsi, &b.mw, &b.mpsi})
-        {
-            rowSum[r] += cmptMax(cmptMag(*t))*6;
-        }
-    }
-    scalar res = 0, J = 0, x = 0, R = 0;
-    forAll(rn, c)
-    {
-        res = max(res, max(cmptMax(cmptMag(rn[c])), cmptMax(cmptMag(rm[c]))));
-        R = max
-        (
-            R,
-            max(cmptMax(cmptMag(sys.Rn()[c])), cmptMax(cmptMag(sys.Rm()[c])))
-        );
-        x = max(x, max(cmptMax(cmptMag(dw[c])), cmptMax(cmptMag(dpsi[c]))));
-        J = max(J, rowSum[c]);
-    }
-    return res/(J*x + R);
-}
-
-
-autoPtr<beamLinearSolver> newSolver(const word& type)
-{
-    dictionary dict;
-    dict.add("linearSolver", type);
-    return beamLinearSolver::New(dict);
+    randomResidual(sys, rnd);
 }
 
 } // End anonymous namespace
@@ -175,18 +76,9 @@ TEST_CASE("linear solvers solve beam-like block systems", "[linearSolver]")
             CHECK(e < 1e-14);
         }
 
-        scalar diff = 0, size = 0;
-        forAll(dw[0], c)
-        {
-            diff = max
-            (
-                diff,
-                mag(dw[0][c] - dw[1][c]) + mag(dpsi[0][c] - dpsi[1][c])
-            );
-            size = max(size, mag(dw[0][c]) + mag(dpsi[0][c]));
-        }
-        INFO("difference of the solutions " << diff/size);
-        CHECK(diff/size < 1e-10);
+        const scalar diff = relativeDifference(dw[0], dpsi[0], dw[1], dpsi[1]);
+        INFO("difference of the solutions " << diff);
+        CHECK(diff < 1e-10);
     }
 }
 
@@ -212,17 +104,16 @@ TEST_CASE
 
         // A new contact pair: the first iteration with it must be solved
         // exactly, which needs the new block (and its fill) in the factors
+        const label version = sys.patternVersion();
         randomBlock(sys, rnd, 0, 2*n - 3);
         randomBlock(sys, rnd, 2*n - 3, 0);
-        REQUIRE(sys.patternChanged());
+        REQUIRE(sys.patternVersion() != version);
         REQUIRE(solver->solve(sys, dw, dpsi));
-        CHECK_FALSE(sys.patternChanged());
         CHECK(backwardError(sys, dw, dpsi) < 1e-14);
 
-        // Growth that another user of the system has already acknowledged
-        // (clearPatternChanged) must be detected all the same
+        // One block more (moving contacts, compact(), several systems:
+        // testLinearSolversContact.C)
         randomBlock(sys, rnd, 3, 2*n - 5);
-        sys.clearPatternChanged();
         REQUIRE(solver->solve(sys, dw, dpsi));
         CHECK(backwardError(sys, dw, dpsi) < 1e-14);
     }

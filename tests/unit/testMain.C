@@ -13,9 +13,13 @@ Application
 
 Description
     Catch2 (v2) unit tests of the beamContact library: the rotation
-    utilities (testRotation.C), the objectivity and the Jacobian of the
-    face interpolation (testBeamFace.C) and the GCC 12 __restrict__ hazard
-    of OpenFOAM v1912 field algebra (testFieldRestrict.C).
+    utilities (testRotation.C, testLeftJacobian.C), the objectivity and the
+    Jacobian of the face interpolation (testBeamFace.C,
+    testBeamFaceJacobian.C), the GCC 12 __restrict__ hazard of OpenFOAM
+    v1912 field algebra (testFieldRestrict.C), the linear solvers
+    (testLinearSolvers.C, testLinearSolversContact.C) and the broad phase
+    of the contact search (testContactSearch.C,
+    testContactSearchDegenerate.C).
 
     This file only provides main(): the Catch2 session, with doubles in
     failure messages printed to 20 decimals (default 10) so that errors
