@@ -143,6 +143,28 @@ def table(case, name, start="0"):
     return {h: [r[i] for r in rows] for i, h in enumerate(header)}
 
 
+def contacts(case, start="0"):
+    """Rows of postProcessing/<start>/contacts.dat as dicts (time, type,
+    beamA, cellA, xiA, beamB, cellB, xiB, gap, force, fx, fy, fz)."""
+    path = os.path.join(case, "postProcessing", start, "contacts.dat")
+    header, rows = None, []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                header = line[1:].split()
+            elif line.strip():
+                row = {}
+                for h, x in zip(header, line.split()):
+                    if h in ("type", "beamA", "beamB"):
+                        row[h] = x
+                    elif h in ("cellA", "cellB"):
+                        row[h] = int(x)
+                    else:
+                        row[h] = float(x)
+                rows.append(row)
+    return rows
+
+
 def ends(case, start="0"):
     return table(case, "beamEnds.dat", start)
 
