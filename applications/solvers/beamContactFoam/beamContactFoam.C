@@ -15,14 +15,16 @@ Group
     grpSolidMechanicsSolvers
 
 Description
-    Quasi-static solver for geometrically exact (Simo-Reissner) beams,
-    discretised by cell-centred finite volumes. Pseudo-time is the load
-    parameter: each time step is solved by Newton-Raphson on the fully
-    coupled system of all beams.
+    Quasi-static solver for geometrically exact (Simo-Reissner) beams in
+    contact, discretised by cell-centred finite volumes. Pseudo-time is
+    the load parameter: each time step is solved by Newton-Raphson on the
+    fully coupled system of all beams and their contacts.
 
-    Reads constant/beamProperties, 0/W, 0/Theta and the newton dictionary
-    of system/fvSolution. A step that does not converge writes the last
-    converged state and stops with a non-zero exit status.
+    Reads constant/beamProperties (with its optional contact dictionary:
+    beamContactModel.H), 0/W, 0/Theta and the newton dictionary of
+    system/fvSolution. A step that does not converge, or after which two
+    beams have passed through each other, writes the last converged state
+    and stops with a non-zero exit status.
 
 Usage
     \b beamContactFoam [OPTION]
@@ -34,8 +36,9 @@ Usage
     written), writeFormat, writePrecision (12 for exact restarts), and the
     libs entry for foamToVTK. The newton dictionary: newtonSolver.H.
     Output per written time: W, Theta, beamForce, beamMoment and
-    polyMesh/points; per step: postProcessing/<startTime>/beamEnds.dat and
-    newton.dat.
+    polyMesh/points, with contact also contactForce, contactGap and
+    uniform/contactState; per step: postProcessing/<startTime>/beamEnds.dat
+    and newton.dat, with contact also contacts.dat and contactSummary.dat.
 
 \*---------------------------------------------------------------------------*/
 
@@ -164,9 +167,12 @@ int main(int argc, char *argv[])
     }
 
     Info().precision(3);
-    Info<< "Wall-clock time: assembly " << newton.assemblyTime()
-        << " s (contact search " << beams.contactSearchTime()
-        << " s), linear solver " << newton.solveTime()
+    Info<< "Wall-clock time: assembly " << newton.assemblyTime() << " s";
+    if (beams.contact().valid())
+    {
+        Info<< " (contact search " << beams.contactSearchTime() << " s)";
+    }
+    Info<< ", linear solver " << newton.solveTime()
         << " s, output " << outputTime << " s, total "
         << wallClock.elapsedTime() << " s" << nl;
 

@@ -108,7 +108,11 @@ Foam::scalar Foam::beamSystem::residualNorm() const
     scalar scale = 0;
     forAll(Rn_, i)
     {
-        scale = max(scale, max(cmptMax(cmptMag(Rn_[i])), cmptMax(cmptMag(Rm_[i]))));
+        scale = max
+        (
+            scale,
+            max(cmptMax(cmptMag(Rn_[i])), cmptMax(cmptMag(Rm_[i])))
+        );
         if (!(scale < GREAT))
         {
             return scale;

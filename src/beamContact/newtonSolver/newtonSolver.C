@@ -30,14 +30,6 @@ namespace
         }
         return ::sqrt(sum);
     }
-
-    void scale(Foam::UList<Foam::vector>& v, const Foam::scalar f)
-    {
-        for (Foam::vector& x : v)
-        {
-            x *= f;
-        }
-    }
 }
 
 
@@ -109,11 +101,6 @@ bool Foam::newtonSolver::solve
         Lmax = max(Lmax, b.length());
     }
 
-    // Residual of the last iteration after which no set or multiplier
-    // changed (the line search compares with it)
-    scalar lastResidual = GREAT;
-    label halvings = 0;
-
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
@@ -132,33 +119,11 @@ bool Foam::newtonSolver::solve
         }
         assemblyTime_ += timer_.timeIncrement();
 
-        // Line search: a correction that raised |R| tenfold (or to a
-        // non-finite value) is halved, up to 10 times, before Newton goes on
-        if
-        (
-            iterations_ > 2 && halvings < 10
-         && !(residual_ < 10*lastResidual)
-        )
-        {
-            // Take back half of the last correction (rotations: exp(-a/2)
-            // exp(a) = exp(a/2))
-            scale(dw_, -0.5);
-            scale(dpsi_, -0.5);
-            model.correct(dw_, dpsi_);
-            scale(dw_, -1);
-            scale(dpsi_, -1);
-            ++halvings;
-            Info<< "    Newton iteration " << iterations_ << ": |R| = "
-                << residual_ << ", correction halved" << nl;
-            continue;
-        }
         if (!std::isfinite(residual_))
         {
             diverged_ = true;
             return false;
         }
-        halvings = 0;
-        lastResidual = residual_;
 
         const bool solved = linearSolver_->solve(system, dw_, dpsi_);
         solveTime_ += timer_.timeIncrement();
@@ -208,11 +173,6 @@ bool Foam::newtonSolver::solve
             {
                 passThrough_ = model.contactPassThrough(t);
                 return passThrough_.empty();
-            }
-            if (changed)
-            {
-                // A new active set or new multipliers: |R| jumps
-                lastResidual = GREAT;
             }
         }
     }

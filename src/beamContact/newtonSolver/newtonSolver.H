@@ -19,12 +19,8 @@ Description
     the residual before and of the correction of an iteration). Logs each
     iteration as "Newton iteration i: |R| = .., |dw| = .., |dpsi| = ..".
 
-    Line search: from the third iteration of a step, a correction after
-    which |R| is ten times that of the iteration before (or not finite)
-    is halved, up to ten times (logged as "correction halved"); after a
-    change of the contact active set or multipliers |R| may jump, and the
-    comparison starts again. A correction beyond 100 beam lengths or 1e3
-    rad, or a non-finite |R|, ends the step as diverged.
+    A correction beyond 100 beam lengths or 1e3 rad, or a non-finite |R|,
+    ends the step as diverged (before the numbers overflow).
 
 Usage
     Sub-dictionary \c newton of system/fvSolution:

@@ -27,8 +27,10 @@ Usage
     Entries of the contact kind's sub-dictionary (pointToPoint):
     \table
         Property  | Description                          | Required | Default
-        law       | linearPenalty, quadraticPenalty or augmentedLagrangian | yes |
-        penalty   | penalty stiffness p_n (> 0): N/m per point | yes |
+        law       | linearPenalty, quadraticPenalty or   | yes      |
+                  | augmentedLagrangian                  |          |
+        penalty   | penalty stiffness p_n (> 0), N/m per | yes      |
+                  | contact point                        |          |
     \endtable
 
 SourceFiles

@@ -53,22 +53,29 @@ Description
 Usage
     Optional sub-dictionary \c contact of constant/beamProperties:
     \table
-        Property       | Description                        | Required | Default
-        pairs          | all, or a list of beam pairs ((a b) (a c)) | yes |
-        searchDistance | margin added to the radii in the search (> 0), m | no | largest radius
-        search         | everyStep or everyIteration        | no       | everyStep
-        pointToPoint   | point contact (below)              | yes      |
+        Property       | Description                     | Required | Default
+        pairs          | all, or a list of beam pairs    | yes      |
+                       | ((beam1 beam2) (beam1 beam3))   |          |
+        searchDistance | margin added to the radii in    | no       | largest
+                       | the search (> 0), m             |          | radius
+        search         | everyStep or everyIteration     | no       | everyStep
+        pointToPoint   | point contact (below)           | yes      |
     \endtable
     \c pointToPoint:
     \table
-        Property  | Description                          | Required | Default
-        minAngle  | smallest crossing angle, degrees, in (0, 90] | no | 20
-        law       | linearPenalty, quadraticPenalty, augmentedLagrangian | yes |
-        penalty   | p_n (> 0), N/m                       | yes      |
-        regularisation | quadraticPenalty: g-bar (> 0), m | yes (quadraticPenalty) |
-        gapTolerance | augmentedLagrangian: g_lim (> 0), m | yes (augmentedLagrangian) |
-        update    | augmentedLagrangian: nested or insideNewton | no | nested
-        maxUpdates | augmentedLagrangian: updates per step | no    | 50
+        Property       | Description                     | Required | Default
+        minAngle       | smallest crossing angle,        | no       | 20
+                       | degrees, in (0, 90]             |          |
+        law            | linearPenalty, quadraticPenalty | yes      |
+                       | or augmentedLagrangian          |          |
+        penalty        | p_n (> 0), N/m                  | yes      |
+        regularisation | quadraticPenalty: g-bar (> 0), m | quadraticPenalty |
+        gapTolerance   | augmentedLagrangian: g_lim      | augmentedLagrangian |
+                       | (> 0), m                        |          |
+        update         | augmentedLagrangian: nested or  | no       | nested
+                       | insideNewton                    |          |
+        maxUpdates     | augmentedLagrangian: updates    | no       | 50
+                       | per step (> 0)                  |          |
     \endtable
     Example:
     \verbatim

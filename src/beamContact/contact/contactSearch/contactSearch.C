@@ -97,8 +97,10 @@ void Foam::contactSearch::overlappingPairs
     entries.reserve(8*boxes.size());
     forAll(boxes, i)
     {
-        const FixedList<label, 3> lo = gridCell(boxes[i].min(), origin, spacing);
-        const FixedList<label, 3> hi = gridCell(boxes[i].max(), origin, spacing);
+        const FixedList<label, 3> lo =
+            gridCell(boxes[i].min(), origin, spacing);
+        const FixedList<label, 3> hi =
+            gridCell(boxes[i].max(), origin, spacing);
         FixedList<label, 3> c;
         for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
         {
@@ -118,7 +120,8 @@ void Foam::contactSearch::overlappingPairs
     for (std::size_t first = 0; first < entries.size();)
     {
         std::size_t last = first + 1;
-        while (last < entries.size() && entries[last].first == entries[first].first)
+        const std::uint64_t cell = entries[first].first;
+        while (last < entries.size() && entries[last].first == cell)
         {
             ++last;
         }
@@ -133,7 +136,7 @@ void Foam::contactSearch::overlappingPairs
                     continue;
                 }
                 const point corner(max(boxes[i].min(), boxes[j].min()));
-                if (key(gridCell(corner, origin, spacing)) == entries[first].first)
+                if (key(gridCell(corner, origin, spacing)) == cell)
                 {
                     pairs.append(labelPair(min(i, j), max(i, j)));
                 }
