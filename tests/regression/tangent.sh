@@ -11,7 +11,8 @@
 # crossing at 73 degrees with the contact point near a cell face on both
 # beams (xi about 0.8 and -0.8), and a crossing on the last half cell of a
 # beam whose end is free (the force folded onto the end cell through the
-# end node).
+# end node), the same next to a clamped end, and the end of a beam on
+# another (the closest point held at the end).
 # Cases in $BEAMCONTACT_RUN (default tests/run)/tangent_<case>.
 run="${BEAMCONTACT_RUN:-$(cd "$(dirname "$0")/../.." && pwd)/tests/run}"
 case "$run" in /*) ;; *) run="$PWD/$run" ;; esac
@@ -44,8 +45,20 @@ PYEOF
 }
 contactCase contactCrossing "(0.013 1.05e-2 -0.5)" "(0.3 0 1)"
 contactCase contactFreeEnd "(0.44 1.05e-2 -0.5)" "(0.1 0 1)" free
+contactCase contactClampedEnd "(0.013 1.05e-2 -0.99)" "(0.1 0 1)"
+# beam2 ends just past beam1 (its closest point held at its end, a state
+# the search does not create: given as the tracked pair of a restart)
+contactCase contactBeamEnd "(0.013 1.05e-2 -0.5)" "(0.3 0 1)"
+sed -i "0,/length      1;/! s/length      1;/length      0.518;/" \
+    "$run/tangent_contactBeamEnd/constant/beamProperties"
+mkdir -p "$run/tangent_contactBeamEnd/0/uniform"
+cat > "$run/tangent_contactBeamEnd/0/uniform/contactState" <<'EOF2'
+FoamFile { version 2.0; format ascii; class dictionary; object contactState; }
+beamA (beam1); beamB (beam2); s (0.663); u (0.518); normal ((0 -1 0));
+lambda (0); slope (0); active (1);
+EOF2
 
-for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd
+for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd
 do
     dir=$run/tangent_$c
     if [ ! -d "$dir" ]

@@ -93,8 +93,11 @@ void Foam::beamContactModel::evaluatePair(const label i)
 {
     contactPair& p = pairs_[i];
     scalar s = p.s, u = p.u;
-    p.valid =
-        pointContact::closestPoints(curves_[p.beamA], curves_[p.beamB], s, u);
+    bool endA, endB;
+    p.valid = pointContact::closestPoints
+    (
+        curves_[p.beamA], curves_[p.beamB], s, u, endA, endB
+    );
     if (!p.valid)
     {
         return;
@@ -110,9 +113,12 @@ void Foam::beamContactModel::evaluatePair(const label i)
         u,
         beams_[p.beamA].section().radius(),
         beams_[p.beamB].section().radius(),
-        p.normal
+        p.normal,
+        endA,
+        endB
     );
     p.valid = (k.sinAngle() >= sinMinAngle_);
+
 }
 
 

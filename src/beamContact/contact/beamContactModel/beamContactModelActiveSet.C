@@ -87,7 +87,12 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
         const hermiteCentreline& B = curves_[beamOf[j]];
         scalar s = A.segmentMidpoint(segmentOf[i]);
         scalar u = B.segmentMidpoint(segmentOf[j]);
-        if (!pointContact::closestPoints(A, B, s, u))
+        bool endA, endB;
+        if
+        (
+            !pointContact::closestPoints(A, B, s, u, endA, endB)
+         || endA || endB
+        )
         {
             continue;
         }
@@ -97,7 +102,9 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
             A, B, s, u,
             beams_[beamOf[i]].section().radius(),
             beams_[beamOf[j]].section().radius(),
-            vector::zero
+            vector::zero,
+            false,
+            false
         );
         if (k.gap < searchDistance_ && k.sinAngle() >= sinMinAngle_)
         {

@@ -42,7 +42,9 @@ bool Foam::pointContact::closestPoints
     const hermiteCentreline& A,
     const hermiteCentreline& B,
     scalar& s,
-    scalar& u
+    scalar& u,
+    bool& endA,
+    bool& endB
 )
 {
     const scalar LA = A.length(), LB = B.length();
@@ -58,16 +60,37 @@ bool Foam::pointContact::closestPoints
         const scalar q1 = D & a.dr, q2 = D & b.dr;
         closestPointMatrix(a, b, H);
 
-        const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
-        if (!(mag(det) > SMALL*magSqr(a.dr)*magSqr(b.dr)))
+        // An end of a curve is held where the distance decreases beyond
+        // it (d|D|^2/2 /ds = q1, /du = -q2)
+        endA = (s <= 0 && q1 > 0) || (s >= LA && q1 < 0);
+        endB = (u <= 0 && q2 < 0) || (u >= LB && q2 > 0);
+
+        scalar ds = 0, du = 0;
+        if (!endA && !endB)
         {
-            return false;
+            const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
+            if (!(mag(det) > SMALL*magSqr(a.dr)*magSqr(b.dr)))
+            {
+                return false;
+            }
+            ds = -(H[1][1]*q1 - H[0][1]*q2)/det;
+            du = -(-H[1][0]*q1 + H[0][0]*q2)/det;
         }
-        scalar ds = -(H[1][1]*q1 - H[0][1]*q2)/det;
-        scalar du = -(-H[1][0]*q1 + H[0][0]*q2)/det;
+        else if (!endB)
+        {
+            du = -q2/H[1][1];
+        }
+        else if (!endA)
+        {
+            ds = -q1/H[0][0];
+        }
 
         // At most a cell length per iteration
         const scalar scale = max(mag(ds)/hA, mag(du)/hB);
+        if (!(scale < GREAT))
+        {
+            return false;
+        }
         if (scale > 1)
         {
             ds /= scale;
@@ -79,11 +102,21 @@ bool Foam::pointContact::closestPoints
 
         if (mag(s - sOld) < 1e-13*hA && mag(u - uOld) < 1e-13*hB)
         {
-            // A minimum of |D|^2 (not a saddle), strictly inside both
+            // A minimum of |D|^2 over the free parameters (not a saddle)
             const scalar m00 = H[0][0], m11 = -H[1][1], m01 = H[0][1];
-            return
-                m00 > 0 && m00*m11 - m01*m01 > 0
-             && s > 0 && s < LA && u > 0 && u < LB;
+            if (endA && endB)
+            {
+                return true;
+            }
+            if (endA)
+            {
+                return m11 > 0;
+            }
+            if (endB)
+            {
+                return m00 > 0;
+            }
+            return m00 > 0 && m00*m11 - m01*m01 > 0;
         }
     }
     return false;
@@ -100,9 +133,13 @@ void Foam::pointContact::evaluate
     const scalar u,
     const scalar RA,
     const scalar RB,
-    const vector& nRef
+    const vector& nRef,
+    const bool endOfA,
+    const bool endOfB
 )
 {
+    endA = endOfA;
+    endB = endOfB;
     A.evaluate(s, a);
     B.evaluate(u, b);
 
@@ -149,15 +186,27 @@ void Foam::pointContact::forces
         return;
     }
 
-    // Sensitivities of the closest points: H (ds, du) = -(b1, b2)
+    // Sensitivities of the closest points: H (ds, du) = -(b1, b2) for
+    // the free parameters (a parameter held at a curve end does not vary)
     scalar H[2][2];
     closestPointMatrix(a, b, H);
-    const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
-    const scalar Hi[2][2] =
+    scalar Hi[2][2] = {{0, 0}, {0, 0}};
+    if (!endA && !endB)
     {
-        {H[1][1]/det, -H[0][1]/det},
-        {-H[1][0]/det, H[0][0]/det}
-    };
+        const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
+        Hi[0][0] = H[1][1]/det;
+        Hi[0][1] = -H[0][1]/det;
+        Hi[1][0] = -H[1][0]/det;
+        Hi[1][1] = H[0][0]/det;
+    }
+    else if (!endB)
+    {
+        Hi[1][1] = 1/H[1][1];
+    }
+    else if (!endA)
+    {
+        Hi[0][0] = 1/H[0][0];
+    }
 
     // dF/dD: normal stiffness and rotation of the normal
     const tensor dd(d*d);

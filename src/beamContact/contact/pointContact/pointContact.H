@@ -19,7 +19,13 @@ Description
 
     Closest points s (on A) and u (on B), Eqs. 14-15:
         q1 = D . r_A' = 0,  q2 = D . r_B' = 0,  D = r_A(s) - r_B(u),
-    by Newton with the matrix of Eq. 23. Signed gap and normal (Eqs. 17-18
+    by Newton with the matrix of Eq. 23, s in [0, L_A], u in [0, L_B]. A
+    parameter is held at an end of its curve where the distance would
+    decrease beyond it (the end of a beam sliding over another): then only
+    the other condition holds, and the contact point moves continuously
+    from the inside to the end instead of vanishing. The search accepts
+    new pairs only with both points inside; a tracked pair may reach an
+    end. Signed gap and normal (Eqs. 17-18
     with the side kept): sigma = sign(D . n_ref), n_ref the normal of the
     last converged step, d = sigma D/|D|, g = sigma |D| - R_A - R_B: an
     iterate whose centrelines have crossed keeps being pushed back.
@@ -81,6 +87,9 @@ public:
         vector d;
         scalar gap;
 
+        //- Is the point held at an end of A, of B?
+        bool endA, endB;
+
         //- Nodes: the first a.size are those of A (from a.first), then
         //- b.size of B (from b.first); weights W (N_i, -M_k), dW/ds or du
         label nNodes;
@@ -95,13 +104,16 @@ public:
     // Static Member Functions
 
         //- Closest points of A and B by Newton from (s, u); true if it
-        //- converged with both strictly inside the curves
+        //- converged to a minimum of the distance; endA, endB: held at an
+        //- end of the curve
         static bool closestPoints
         (
             const hermiteCentreline& A,
             const hermiteCentreline& B,
             scalar& s,
-            scalar& u
+            scalar& u,
+            bool& endA,
+            bool& endB
         );
 
 
@@ -116,7 +128,9 @@ public:
             const scalar u,
             const scalar RA,
             const scalar RB,
-            const vector& nRef
+            const vector& nRef,
+            const bool endOfA,
+            const bool endOfB
         );
 
         //- Sine of the crossing angle of the tangents
