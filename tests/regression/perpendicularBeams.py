@@ -10,6 +10,7 @@ by w_y = -0.12 m in 60 steps, linear penalty 1e8 N/m.
   the last iteration k whose |R| is still 100 times above the step's
   final |R| (the last one is at the round-off floor, about 1e-7 N here,
   which caps its ratio).
+- search everyIteration gives the force of everyStep within 1e-9.
 - Linear check (reference B1_zavarise_perpendicular_beams_linear_analytic):
   w_y = -0.01 m; the initial slope extrapolated to t = 6 gives
   n_c = 24 E I Delta / l^3 = 168.00 N within 1 % (the paper: +0.42 %); the
@@ -81,6 +82,18 @@ check(n60 == 60 and len(rows) == 60, "one active contact in each of the 60"
       " steps: %d rows in %d steps" % (len(rows), n60))
 F27 = final_force(case)[0]
 print("contact force at t = 6, 27 CVs: %.6g N" % F27)
+
+# search everyIteration: the same solution
+case = run("perpendicularBeams_everyIteration")
+path = os.path.join(case, "constant", "beamProperties")
+text = open(path).read().replace("search          everyStep;",
+                                 "search          everyIteration;")
+open(path, "w").write(text)
+bc.run(case, apps=("beamContactFoam",))
+Fe = final_force(case)[0]
+check(abs(Fe - F27) < 1e-9*F27, "search everyIteration: force at t = 6"
+      " %.10g N, everyStep %.10g N (relative difference %.1e, limit 1e-9)"
+      % (Fe, F27, abs(Fe - F27)/F27))
 
 # Linear check
 E, I, l, delta = 210e9, 8.333333333333333e-10, 0.5, 0.005

@@ -162,6 +162,11 @@ void Foam::beamContactModel::readState(const Time& runTime)
                 << (a < 0 ? beamA[i] : beamB[i]) << ", which is not in"
                 << " constant/beamProperties" << nl << exit(FatalIOError);
         }
+        if (!allowed_[a*beams_.size() + b])
+        {
+            // A pair no longer listed in 'pairs'
+            continue;
+        }
         pairs_.append
         (
             contactPair
