@@ -75,6 +75,17 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::wordList Foam::beamCollection::names() const
+{
+    wordList n(size());
+    forAll(*this, bi)
+    {
+        n[bi] = operator[](bi).name();
+    }
+    return n;
+}
+
+
 Foam::label Foam::beamCollection::pointStart(const label bi) const
 {
     label start = 0;

@@ -95,6 +95,9 @@ public:
             return nSides_;
         }
 
+        //- The names of the beams, in order
+        wordList names() const;
+
         //- Index of the first point of beam bi
         label pointStart(const label bi) const;
 

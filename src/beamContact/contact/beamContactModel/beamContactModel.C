@@ -55,11 +55,7 @@ void Foam::beamContactModel::readPairs(const dictionary& dict)
     is.putBack(first);
     const List<Pair<word>> pairs(is);
 
-    wordList names(n);
-    forAll(beams_, bi)
-    {
-        names[bi] = beams_[bi].name();
-    }
+    const wordList names(beams_.names());
     for (const Pair<word>& p : pairs)
     {
         label ij[2];

@@ -145,11 +145,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
     const scalarList slope(state.get<scalarList>("slope"));
     const boolList active(state.get<boolList>("active"));
 
-    wordList names(beams_.size());
-    forAll(beams_, bi)
-    {
-        names[bi] = beams_[bi].name();
-    }
+    const wordList names(beams_.names());
     pairs_.clear();
     forAll(beamA, i)
     {
