@@ -11,8 +11,9 @@
 # crossing at 73 degrees with the contact point near a cell face on both
 # beams (xi about 0.8 and -0.8), and a crossing on the last half cell of a
 # beam whose end is free (the force folded onto the end cell through the
-# end node), the same next to a clamped end, and the end of a beam on
-# another (the closest point held at the end).
+# end node), the same next to a clamped end, the end of a beam on another
+# (the closest point held at the end), and line contact of two nearly
+# parallel beams, two-half-pass and single-pass.
 # Cases in $BEAMCONTACT_RUN (default tests/run)/tangent_<case>.
 run="${BEAMCONTACT_RUN:-$(cd "$(dirname "$0")/../.." && pwd)/tests/run}"
 case "$run" in /*) ;; *) run="$PWD/$run" ;; esac
@@ -58,7 +59,23 @@ beamA (beam1); beamB (beam2); s (0.663); u (0.518); normal ((0 -1 0));
 lambda (0); slope (0); active (1);
 EOF2
 
-for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd
+# Line contact: beam2 nearly parallel to beam1 (1.1 degrees), penetrating
+# along its length, each beam slave in turn and with one pass
+for passes in twoHalfPass singlePass
+do
+    contactCase lineContact_$passes "(-0.5 1.05e-2 0.003)" "(1 0 0.02)"
+    python3 - "$run/tangent_lineContact_$passes/constant/beamProperties" \
+        $passes <<'PYEOF'
+import re, sys
+text = open(sys.argv[1]).read()
+text = re.sub(r"pointToPoint\s*\{[^}]*\}", "lineToLine { maxAngle 10;"
+              " law quadraticPenalty; penalty 1e9; regularisation 1e-3;"
+              " passes %s; }" % sys.argv[2], text)
+open(sys.argv[1], "w").write(text)
+PYEOF
+done
+
+for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass
 do
     dir=$run/tangent_$c
     if [ ! -d "$dir" ]
@@ -70,12 +87,12 @@ do
     (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL  $c: beamMesh failed (see $dir/log.beamMesh)"; status=1; continue; }
     scale=1 rotation=0.5 time=()
     [ $c = rollUp ] && scale=0.1
-    case $c in contact*) scale=2e-3 rotation=0.05 time=(-time 0) ;; esac
+    case $c in contact*|lineContact*) scale=2e-3 rotation=0.05 time=(-time 0) ;; esac
     if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation $rotation "${time[@]}" 2>&1)
     then
         blocks=$(echo "$out" | sed -n 's/^\(d[nm]\/d[a-z]*\):.*relative difference = \(.*\)/\1 \2/p' | tr '\n' ',' | sed 's/,$//; s/,/, /g')
         contacts=$(echo "$out" | sed -n 's/^active contacts: //p')
-        case $c in contact*)
+        case $c in contact*|lineContact*)
             [ "${contacts:-0}" -ge 1 ] || { echo "FAIL  $c: no active contact"; status=1; continue; } ;;
         esac
         echo "ok    $c: $(echo "$out" | grep 'largest relative difference')${contacts:+, $contacts active contact(s)} (per block kind, each against its own largest entry: $blocks)"

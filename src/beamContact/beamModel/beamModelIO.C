@@ -163,6 +163,7 @@ void Foam::beamModel::write() const
     if (contact_.valid())
     {
         contact_->writeState(mesh_.time());
+        contact_->writeLineForces(mesh_.time());
     }
 }
 

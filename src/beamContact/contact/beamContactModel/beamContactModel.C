@@ -22,6 +22,7 @@ void Foam::beamContactModel::readPairs(const dictionary& dict)
 {
     const label n = beams_.size();
     allowed_.setSize(n*n, false);
+    slave_.setSize(n*n, false);
 
     if (!dict.found("pairs"))
     {
@@ -41,6 +42,7 @@ void Foam::beamContactModel::readPairs(const dictionary& dict)
             for (label j = 0; j < n; ++j)
             {
                 allowed_[i*n + j] = (i != j);
+                slave_[i*n + j] = (i < j);
             }
         }
         return;
@@ -81,137 +83,75 @@ void Foam::beamContactModel::readPairs(const dictionary& dict)
         }
         allowed_[ij[0]*n + ij[1]] = true;
         allowed_[ij[1]*n + ij[0]] = true;
+        slave_[ij[0]*n + ij[1]] = true;
+        slave_[ij[1]*n + ij[0]] = false;
     }
 }
 
 
-void Foam::beamContactModel::evaluatePair(const label i)
+void Foam::beamContactModel::readKinds(const dictionary& dict)
 {
-    contactPair& p = pairs_[i];
-    scalar s = p.s, u = p.u;
-    bool endA, endB;
-    p.valid = pointContact::closestPoints
-    (
-        curves_[p.beamA], curves_[p.beamB], s, u, endA, endB
-    );
-    if (!p.valid)
+    const auto angle = [](const dictionary& d, const word& key,
+        const scalar deflt, const bool ninety)
     {
-        return;
-    }
-    p.s = s;
-    p.u = u;
-    pointContact& k = kernels_[i];
-    k.evaluate
-    (
-        curves_[p.beamA],
-        curves_[p.beamB],
-        s,
-        u,
-        beams_[p.beamA].section().radius(),
-        beams_[p.beamB].section().radius(),
-        p.normal,
-        endA,
-        endB
-    );
-    p.valid = (k.sinAngle() >= sinMinAngle_);
+        const scalar a = d.getOrDefault<scalar>(key, deflt);
+        if (!(a > 0 && (ninety ? a <= 90 : a < 90)))
+        {
+            FatalIOErrorInFunction(d)
+                << "Entry '" << key << "' " << a << " in dictionary "
+                << d.name() << " must be in (0, " << (ninety ? "90]" : "90)")
+                << " degrees" << nl << exit(FatalIOError);
+        }
+        return a;
+    };
 
-}
-
-
-void Foam::beamContactModel::node
-(
-    const label bi,
-    const label j,
-    label& cell,
-    label& end
-) const
-{
-    const beam& b = beams_[bi];
-    end = (j == 0) ? 0 : (j == b.nCells() + 1 ? 1 : -1);
-    cell = b.start() + min(max(j - 1, 0), b.nCells() - 1);
-}
-
-
-void Foam::beamContactModel::addPair
-(
-    const label i,
-    beamSystem& system,
-    const bool jac
-)
-{
-    const contactPair& p = pairs_[i];
-    pointContact& k = kernels_[i];
-    k.forces
-    (
-        law_->force(k.gap, p.lambda),
-        law_->stiffness(k.gap, p.lambda),
-        jac
-    );
-
-    // Cell, end (or -1) and the derivatives dp/dw, dp/dpsi of every node;
-    // the arm r_b - r_C of end nodes
-    FixedList<label, pointContact::maxNodes> cell, end;
-    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
-    FixedList<vector, pointContact::maxNodes> arm;
-    for (label n = 0; n < k.nNodes; ++n)
+    scalar minAngle = 90, maxAngle = 0;
+    if (dict.found("pointToPoint"))
     {
-        const bool onA = (n < k.a.size);
-        const label bi = onA ? p.beamA : p.beamB;
-        const label j = onA ? k.a.first + n : k.b.first + n - k.a.size;
-        node(bi, j, cell[n], end[n]);
-        Pw[n] = tensor::I;
-        Ppsi[n] = Zero;
-        arm[n] = Zero;
-        if (end[n] >= 0)
-        {
-            const beam& b = beams_[bi];
-            const beam::endNode& e = b.end(end[n]);
-            const label c = cell[n] - b.start();
-            Pw[n] = e.Gww;
-            Ppsi[n] = e.Gwpsi;
-            arm[n] = e.r - (b.r0()[c] + b.w()[c]);
-        }
+        const dictionary& d = dictionaryChecks::subDict(dict, "pointToPoint");
+        pointLaw_ = beamContactLaw::New(d, {"minAngle"});
+        minAngle = angle(d, "minAngle", 20, true);
     }
-
-    for (label n = 0; n < k.nNodes; ++n)
+    if (dict.found("lineToLine"))
     {
-        const vector& Fn = k.Fnode[n];
-        system.addResidual(cell[n], Fn, arm[n] ^ Fn);
-        if (!jac)
+        const dictionary& d = dictionaryChecks::subDict(dict, "lineToLine");
+        lineLaw_ = beamContactLaw::New(d, {"maxAngle", "passes"});
+        maxAngle = angle(d, "maxAngle", 10, false);
+        const word passes(d.getOrDefault<word>("passes", "twoHalfPass"));
+        if (passes != "twoHalfPass" && passes != "singlePass")
         {
-            continue;
+            FatalIOErrorInFunction(d)
+                << "Unknown passes '" << passes << "' for entry 'passes' in"
+                << " dictionary " << d.name() << nl
+                << "Valid passes are (singlePass twoHalfPass)" << nl
+                << exit(FatalIOError);
         }
-        const tensor armx(rotation::spin(arm[n]));
-        for (label m = 0; m < k.nNodes; ++m)
-        {
-            const tensor dFw = k.dFnode[n][m] & Pw[m];
-            const tensor dFpsi = k.dFnode[n][m] & Ppsi[m];
-            beamSystem::block& B = system(cell[n], cell[m]);
-            B.nw += dFw;
-            B.npsi += dFpsi;
-            B.mw += armx & dFw;
-            B.mpsi += armx & dFpsi;
-        }
-        if (end[n] >= 0)
-        {
-            // d(arm) = (Gww - I) dw_C + Gwpsi dpsi_C
-            const tensor Fx(rotation::spin(Fn));
-            beamSystem::block& B = system(cell[n], cell[n]);
-            B.mw -= Fx & (Pw[n] - tensor::I);
-            B.mpsi -= Fx & Ppsi[n];
-        }
+        twoHalfPass_ = (passes == "twoHalfPass");
     }
-}
+    if (!pointLaw_.valid() && !lineLaw_.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " needs a contact kind:"
+            << " sub-dictionary 'pointToPoint' (crossing beams) or"
+            << " 'lineToLine' (nearly parallel beams), or both" << nl
+            << exit(FatalIOError);
+    }
+    if (pointLaw_.valid() && lineLaw_.valid() && maxAngle > minAngle)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxAngle' " << maxAngle << " of lineToLine in"
+            << " dictionary " << dict.name() << " is above 'minAngle' "
+            << minAngle << " of pointToPoint: a crossing angle would be"
+            << " both a point and a line contact" << nl
+            << exit(FatalIOError);
+    }
 
-
-Foam::label Foam::beamContactModel::cellOf
-(
-    const label bi,
-    const scalar s,
-    scalar& xi
-) const
-{
-    return beams_[bi].start() + curves_[bi].cell(s, xi);
+    // Hysteresis: with both kinds, a tracked contact keeps its kind over
+    // the band between maxAngle and minAngle
+    sinMinAngle_ = std::sin(degToRad(minAngle));
+    sinMaxAngle_ = std::sin(degToRad(maxAngle));
+    sinPointKeep_ = lineLaw_.valid() ? sinMaxAngle_ : sinMinAngle_;
+    sinLineKeep_ = pointLaw_.valid() ? sinMinAngle_ : sinMaxAngle_;
 }
 
 
@@ -227,8 +167,14 @@ Foam::beamContactModel::beamContactModel
     allowed_(),
     searchDistance_(0),
     everyIteration_(false),
-    sinMinAngle_(0),
-    law_(),
+    pointLaw_(),
+    lineLaw_(),
+    sinMinAngle_(1),
+    sinMaxAngle_(0),
+    sinPointKeep_(1),
+    sinLineKeep_(0),
+    twoHalfPass_(true),
+    slave_(),
     curves_(beams.size()),
     pairs_(),
     kernels_(),
@@ -243,7 +189,7 @@ Foam::beamContactModel::beamContactModel
     dictionaryChecks::checkKeywords
     (
         dict,
-        {"pairs", "searchDistance", "search", "pointToPoint"}
+        {"pairs", "searchDistance", "search", "pointToPoint", "lineToLine"}
     );
     readPairs(dict);
 
@@ -266,17 +212,7 @@ Foam::beamContactModel::beamContactModel
     }
     everyIteration_ = (search == "everyIteration");
 
-    const dictionary& p2p = dictionaryChecks::subDict(dict, "pointToPoint");
-    law_ = beamContactLaw::New(p2p, {"minAngle"});
-    const scalar minAngle = p2p.getOrDefault<scalar>("minAngle", 20);
-    if (!(minAngle > 0 && minAngle <= 90))
-    {
-        FatalIOErrorInFunction(p2p)
-            << "Entry 'minAngle' " << minAngle << " in dictionary "
-            << p2p.name() << " must be in (0, 90] degrees" << nl
-            << exit(FatalIOError);
-    }
-    sinMinAngle_ = std::sin(degToRad(minAngle));
+    readKinds(dict);
 
     forAll(beams_, bi)
     {
@@ -287,32 +223,6 @@ Foam::beamContactModel::beamContactModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::evaluate()
-{
-    forAll(beams_, bi)
-    {
-        curves_[bi].update(beams_[bi]);
-    }
-    kernels_.setSize(pairs_.size());
-    forAll(pairs_, i)
-    {
-        evaluatePair(i);
-    }
-}
-
-
-void Foam::beamContactModel::addTo(beamSystem& system, const bool jac)
-{
-    forAll(pairs_, i)
-    {
-        if (pairs_[i].active && pairs_[i].valid)
-        {
-            addPair(i, system, jac);
-        }
-    }
-}
-
-
 Foam::label Foam::beamContactModel::nActive() const
 {
     label n = 0;
@@ -321,48 +231,6 @@ Foam::label Foam::beamContactModel::nActive() const
         n += (p.active && p.valid);
     }
     return n;
-}
-
-
-void Foam::beamContactModel::cellValues
-(
-    vectorField& force,
-    scalarField& gap
-) const
-{
-    force = Zero;
-    gap = searchDistance_;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        if (!p.active || !p.valid)
-        {
-            continue;
-        }
-        const pointContact& k = kernels_[i];
-        for (label n = 0; n < k.nNodes; ++n)
-        {
-            const bool onA = (n < k.a.size);
-            label c, e;
-            node
-            (
-                onA ? p.beamA : p.beamB,
-                onA ? k.a.first + n : k.b.first + n - k.a.size,
-                c,
-                e
-            );
-            force[c] += k.Fnode[n];
-        }
-        scalar xi;
-        for
-        (
-            const label c
-          : {cellOf(p.beamA, p.s, xi), cellOf(p.beamB, p.u, xi)}
-        )
-        {
-            gap[c] = min(gap[c], k.gap);
-        }
-    }
 }
 
 

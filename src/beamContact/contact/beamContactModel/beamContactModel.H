@@ -102,6 +102,7 @@ Usage
 
 SourceFiles
     beamContactModel.C
+    beamContactModelForces.C
     beamContactModelActiveSet.C
     beamContactModelIO.C
 
@@ -132,9 +133,13 @@ class beamContactModel
 {
 public:
 
-    //- A tracked pair of closest points
+    //- A tracked pair of closest points: a point contact of beams A and B,
+    //- or a line contact of the slave cell centre s of A with master B
     struct contactPair
     {
+        //- Line contact (else point contact)?
+        bool line;
+
         label beamA, beamB;
 
         //- Closest points (reference arc lengths on A and B)
@@ -172,10 +177,23 @@ private:
 
         bool everyIteration_;
 
-        //- sin(minAngle)
-        scalar sinMinAngle_;
+        //- Constraint laws of point and line contact (either may be
+        //- absent)
+        autoPtr<beamContactLaw> pointLaw_;
+        autoPtr<beamContactLaw> lineLaw_;
 
-        autoPtr<beamContactLaw> law_;
+        //- sin of the angles: a new point contact needs at least minAngle,
+        //- a new line contact less than maxAngle; a tracked one keeps its
+        //- kind up to the other threshold (the hysteresis band)
+        scalar sinMinAngle_, sinMaxAngle_;
+        scalar sinPointKeep_, sinLineKeep_;
+
+        //- Line contact: each beam slave in turn (else the slave of a pair
+        //- is slave_ and the master cells take the reaction)
+        bool twoHalfPass_;
+
+        //- Single pass: is beam i the slave of the pair (i, j)?
+        boolList slave_;
 
         //- Current centrelines
         PtrList<hermiteCentreline> curves_;
@@ -202,8 +220,21 @@ private:
 
     // Private Member Functions
 
-        //- Read pairs into allowed_
+        //- Read pairs into allowed_ and slave_
         void readPairs(const dictionary& dict);
+
+        //- Read the pointToPoint and lineToLine sub-dictionaries
+        void readKinds(const dictionary& dict);
+
+        //- The law of a pair
+        const beamContactLaw& law(const contactPair& p) const
+        {
+            return p.line ? lineLaw_() : pointLaw_();
+        }
+
+        //- Number of nodes of pair i whose forces are applied (two-half-pass
+        //- line contact: the slave's only)
+        label nForcedNodes(const label i) const;
 
         //- Evaluate pair i (closest points from its last ones)
         void evaluatePair(const label i);
@@ -226,6 +257,35 @@ private:
 
         //- New pairs of the broad and narrow phase
         void search(DynamicList<contactPair>& found) const;
+
+        //- New point contact of segments kA of beam bA and kB of bB
+        void searchPoint
+        (
+            const label bA,
+            const label kA,
+            const label bB,
+            const label kB,
+            DynamicList<contactPair>& found
+        ) const;
+
+        //- New line contacts of the slave cells at the nodes of segment kA
+        //- of beam bA with master bB (from its segment kB)
+        void searchLine
+        (
+            const label bA,
+            const label kA,
+            const label bB,
+            const label kB,
+            DynamicList<contactPair>& found
+        ) const;
+
+        //- Cell (global numbering) of node n of the kernel k of pair p
+        label nodeCell
+        (
+            const contactPair& p,
+            const pointContact& k,
+            const label n
+        ) const;
 
         //- Cell of beam bi at s (global numbering) and xi
         label cellOf(const label bi, const scalar s, scalar& xi) const;
@@ -289,6 +349,10 @@ public:
 
         //- Write the tracked pairs to <time>/uniform/contactState
         void writeState(const Time& runTime) const;
+
+        //- Write postProcessing/lineForce/<time>/<beam>.dat (cases with line
+        //- contact)
+        void writeLineForces(const Time& runTime) const;
 
         //- Wall-clock seconds of the search so far
         scalar searchTime() const

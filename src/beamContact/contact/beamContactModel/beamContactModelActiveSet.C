@@ -23,9 +23,94 @@ bool Foam::beamContactModel::sameContact
 ) const
 {
     return
-        p.beamA == q.beamA && p.beamB == q.beamB
+        p.line == q.line && p.beamA == q.beamA && p.beamB == q.beamB
      && mag(p.s - q.s) < 1e-6*curves_[p.beamA].cellLength()
      && mag(p.u - q.u) < 1e-6*curves_[p.beamB].cellLength();
+}
+
+
+void Foam::beamContactModel::searchPoint
+(
+    const label bA,
+    const label kA,
+    const label bB,
+    const label kB,
+    DynamicList<contactPair>& found
+) const
+{
+    const hermiteCentreline& A = curves_[bA];
+    const hermiteCentreline& B = curves_[bB];
+    scalar s = A.segmentMidpoint(kA);
+    scalar u = B.segmentMidpoint(kB);
+    bool endA, endB;
+    if
+    (
+        !pointContact::closestPoints(A, B, s, u, endA, endB)
+     || endA || endB
+    )
+    {
+        return;
+    }
+    pointContact k;
+    k.evaluate
+    (
+        A, B, s, u, beams_[bA].section().radius(),
+        beams_[bB].section().radius(), vector::zero, false, false
+    );
+    if (k.gap < searchDistance_ && k.sinAngle() >= sinMinAngle_)
+    {
+        found.append
+        (
+            contactPair
+            {
+                false, bA, bB, s, u, k.d, 0, -1, 0, 0,
+                pointLaw_->active(k.gap, 0), true
+            }
+        );
+    }
+}
+
+
+void Foam::beamContactModel::searchLine
+(
+    const label bA,
+    const label kA,
+    const label bB,
+    const label kB,
+    DynamicList<contactPair>& found
+) const
+{
+    const hermiteCentreline& A = curves_[bA];
+    const hermiteCentreline& B = curves_[bB];
+
+    // Cells whose centres are the nodes kA, kA + 1 of the segment
+    for (label c = max(kA - 1, 0); c <= min(kA, A.nSegments() - 2); ++c)
+    {
+        scalar s = (c + 0.5)*A.cellLength();
+        scalar u = B.segmentMidpoint(kB);
+        bool endA, endB;
+        if (!pointContact::closestPoints(A, B, s, u, endA, endB, true))
+        {
+            continue;
+        }
+        pointContact k;
+        k.evaluate
+        (
+            A, B, s, u, beams_[bA].section().radius(),
+            beams_[bB].section().radius(), vector::zero, true, false
+        );
+        if (k.gap < searchDistance_ && k.sinAngle() < sinMaxAngle_)
+        {
+            found.append
+            (
+                contactPair
+                {
+                    true, bA, bB, s, u, k.d, 0, -1, 0, 0,
+                    lineLaw_->active(k.gap, 0), true
+                }
+            );
+        }
+    }
 }
 
 
@@ -83,39 +168,28 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
         {
             std::swap(i, j);
         }
-        const hermiteCentreline& A = curves_[beamOf[i]];
-        const hermiteCentreline& B = curves_[beamOf[j]];
-        scalar s = A.segmentMidpoint(segmentOf[i]);
-        scalar u = B.segmentMidpoint(segmentOf[j]);
-        bool endA, endB;
-        if
-        (
-            !pointContact::closestPoints(A, B, s, u, endA, endB)
-         || endA || endB
-        )
+        if (pointLaw_.valid())
         {
-            continue;
-        }
-        pointContact k;
-        k.evaluate
-        (
-            A, B, s, u,
-            beams_[beamOf[i]].section().radius(),
-            beams_[beamOf[j]].section().radius(),
-            vector::zero,
-            false,
-            false
-        );
-        if (k.gap < searchDistance_ && k.sinAngle() >= sinMinAngle_)
-        {
-            found.append
+            searchPoint
             (
-                contactPair
-                {
-                    beamOf[i], beamOf[j], s, u, k.d, 0, -1, 0, 0,
-                    law_->active(k.gap, 0), true
-                }
+                beamOf[i], segmentOf[i], beamOf[j], segmentOf[j], found
             );
+        }
+        if (lineLaw_.valid())
+        {
+            // The slave cells of the segment (its end nodes) on the master
+            for (label pass = 0; pass < 2; ++pass)
+            {
+                const label a = pass ? j : i, b = pass ? i : j;
+                if (twoHalfPass_ || slave_[beamOf[a]*n + beamOf[b]])
+                {
+                    searchLine
+                    (
+                        beamOf[a], segmentOf[a], beamOf[b], segmentOf[b],
+                        found
+                    );
+                }
+            }
         }
     }
     searchTime_ += timer_.timeIncrement();
@@ -153,10 +227,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             continue;
         }
         const bool active =
-            law_->active(kernels_[i].gap, p.lambda) || (p.active && !release);
+            law(p).active(kernels_[i].gap, p.lambda)
+         || (p.active && !release);
         changed = changed || (active != p.active);
         p.active = active;
-        if (!active && law_->multipliers())
+        if (!active && law(p).multipliers())
         {
             p.lambda = 0;
             p.lambdaOld = -1;
@@ -187,11 +262,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
 
 void Foam::beamContactModel::updateMultipliersInside(const label iteration)
 {
-    if
-    (
-        !law_->multipliers() || !law_->insideNewton() || iteration < 3
-     || updates_ >= law_->maxUpdates()
-    )
+    if (iteration < 3)
     {
         return;
     }
@@ -199,9 +270,14 @@ void Foam::beamContactModel::updateMultipliersInside(const label iteration)
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
-        if (p.active && p.valid)
+        const beamContactLaw& L = law(p);
+        if
+        (
+            p.active && p.valid && L.multipliers() && L.insideNewton()
+         && updates_ < L.maxUpdates()
+        )
         {
-            p.lambda = law_->updated(kernels_[i].gap, p.lambda);
+            p.lambda = L.updated(kernels_[i].gap, p.lambda);
             any = true;
         }
     }
@@ -211,27 +287,30 @@ void Foam::beamContactModel::updateMultipliersInside(const label iteration)
 
 bool Foam::beamContactModel::updateMultipliersNested()
 {
-    if (!law_->multipliers())
-    {
-        return false;
-    }
-    scalar gapMax = 0;
+    // Contacts whose law has multipliers and whose gap is not yet within
+    // its tolerance (while updates are left)
+    bool insideDue = false;
+    bool nestedDue = false;
     forAll(pairs_, i)
     {
-        if (pairs_[i].active && pairs_[i].valid)
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if
+        (
+            p.active && p.valid && L.multipliers()
+         && mag(kernels_[i].gap) >= L.gapTolerance()
+         && updates_ < L.maxUpdates()
+        )
         {
-            gapMax = max(gapMax, mag(kernels_[i].gap));
+            (L.insideNewton() ? insideDue : nestedDue) = true;
         }
     }
-    if (gapMax < law_->gapTolerance() || updates_ >= law_->maxUpdates())
+    if (!nestedDue)
     {
-        return false;
+        // Inside Newton: not converged until the gaps are
+        return insideDue;
     }
-    if (law_->insideNewton())
-    {
-        // Not converged until the gaps are: Newton goes on updating
-        return true;
-    }
+
     // Eq. 35, lambda <- lambda - p_n g, assumes dg/dlambda = 1/p_n (a rigid
     // structure) and contracts only by K/(K + p_n) per update (K the
     // stiffness of the structure at the contact, often >> p_n). The update
@@ -242,7 +321,8 @@ bool Foam::beamContactModel::updateMultipliersNested()
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
-        if (!p.active || !p.valid)
+        const beamContactLaw& L = law(p);
+        if (!p.active || !p.valid || !L.multipliers() || L.insideNewton())
         {
             continue;
         }
@@ -255,8 +335,7 @@ bool Foam::beamContactModel::updateMultipliersNested()
                 p.slope = slope;
             }
         }
-        const scalar slope =
-            (p.slope > 0) ? p.slope : 1/law_->penalty();
+        const scalar slope = (p.slope > 0) ? p.slope : 1/L.penalty();
         p.lambdaOld = p.lambda;
         p.gapOld = g;
         p.lambda = max(scalar(0), p.lambda - g/slope);
@@ -277,7 +356,8 @@ Foam::string Foam::beamContactModel::passThrough(const scalar t) const
             scalar xiA, xiB;
             const beam& A = beams_[p.beamA];
             const beam& B = beams_[p.beamB];
-            os  << "Contact pass-through at time " << t << ": beams "
+            os  << (p.line ? "Line" : "Point") << " contact pass-through"
+                << " at time " << t << ": beams "
                 << A.name() << " (cell " << curves_[p.beamA].cell(p.s, xiA)
                 << ") and " << B.name() << " (cell "
                 << curves_[p.beamB].cell(p.u, xiB) << ") have passed"

@@ -13,6 +13,7 @@ License
 #include "beamContactModel.H"
 #include "postProcessingFile.H"
 #include "IOdictionary.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -56,8 +57,10 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
         scalar xiA, xiB;
         const label cA = curves_[p.beamA].cell(p.s, xiA);
         const label cB = curves_[p.beamB].cell(p.u, xiB);
-        const scalar f = law_->force(k.gap, p.lambda);
-        os  << runTime.value() << " point "
+        const scalar f =
+            (p.line ? curves_[p.beamA].cellLength() : 1)
+           *law(p).force(k.gap, p.lambda);
+        os  << runTime.value() << (p.line ? " line " : " point ")
             << beams_[p.beamA].name() << ' ' << cA << ' ' << xiA << ' '
             << beams_[p.beamB].name() << ' ' << cB << ' ' << xiB << ' '
             << k.gap << ' ' << f << ' '
@@ -91,13 +94,14 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
         )
     );
     const label n = pairs_.size();
-    wordList beamA(n), beamB(n);
+    wordList kind(n), beamA(n), beamB(n);
     scalarList s(n), u(n), lambda(n), slope(n);
     List<vector> normal(n);
     boolList active(n);
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
+        kind[i] = p.line ? "line" : "point";
         beamA[i] = beams_[p.beamA].name();
         beamB[i] = beams_[p.beamB].name();
         s[i] = p.s;
@@ -107,6 +111,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
         slope[i] = p.slope;
         active[i] = p.active;
     }
+    state.add("kind", kind);
     state.add("beamA", beamA);
     state.add("beamB", beamB);
     state.add("s", s);
@@ -116,6 +121,60 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("slope", slope);
     state.add("active", active);
     state.regIOobject::write();
+}
+
+
+void Foam::beamContactModel::writeLineForces(const Time& runTime) const
+{
+    // Line force per unit length on every cell (the node forces of the
+    // line contacts), and the smallest gap of its slave cell contacts
+    const label nCells = beams_.nCells();
+    vectorField force(nCells, Zero);
+    scalarField gap(nCells, searchDistance_);
+    bool any = false;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        any = any || p.line;
+        if (!p.line || !p.active || !p.valid)
+        {
+            continue;
+        }
+        const pointContact& k = kernels_[i];
+        for (label n = 0; n < nForcedNodes(i); ++n)
+        {
+            force[nodeCell(p, k, n)] += k.Fnode[n];
+        }
+        scalar xi;
+        const label c = cellOf(p.beamA, p.s, xi);
+        gap[c] = min(gap[c], k.gap);
+    }
+    if (!any && !lineLaw_.valid())
+    {
+        return;
+    }
+
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/"lineForce"/runTime.timeName()
+    );
+    mkDir(dir);
+    for (const beam& b : beams_)
+    {
+        OFstream os(dir/(b.name() + ".dat"));
+        os.precision(12);
+        os  << "# Line contact force (N/m) and gap (m; searchDistance where"
+            << " none) of beam " << b.name() << " at time "
+            << runTime.timeName() << ", s the reference arc length of the"
+            << " cell centre" << nl << "# s fx fy fz f gap" << nl;
+        for (label i = 0; i < b.nCells(); ++i)
+        {
+            const label c = b.start() + i;
+            const vector f(force[c]/b.cellLength());
+            os  << (i + 0.5)*b.cellLength() << ' ' << f.x() << ' ' << f.y()
+                << ' ' << f.z() << ' ' << mag(f) << ' ' << gap[c] << nl;
+        }
+    }
 }
 
 
@@ -137,6 +196,10 @@ void Foam::beamContactModel::readState(const Time& runTime)
     }
     const IOdictionary state(io);
     const wordList beamA(state.get<wordList>("beamA"));
+    const wordList kind
+    (
+        state.getOrDefault<wordList>("kind", wordList(beamA.size(), "point"))
+    );
     const wordList beamB(state.get<wordList>("beamB"));
     const scalarList s(state.get<scalarList>("s"));
     const scalarList u(state.get<scalarList>("u"));
@@ -167,8 +230,8 @@ void Foam::beamContactModel::readState(const Time& runTime)
         (
             contactPair
             {
-                a, b, s[i], u[i], normal[i], lambda[i], -1, 0, slope[i],
-                active[i], true
+                kind[i] == "line", a, b, s[i], u[i], normal[i], lambda[i],
+                -1, 0, slope[i], active[i], true
             }
         );
     }

@@ -44,7 +44,8 @@ bool Foam::pointContact::closestPoints
     scalar& s,
     scalar& u,
     bool& endA,
-    bool& endB
+    bool& endB,
+    const bool holdA
 )
 {
     const scalar LA = A.length(), LB = B.length();
@@ -62,7 +63,7 @@ bool Foam::pointContact::closestPoints
 
         // An end of a curve is held where the distance decreases beyond
         // it (d|D|^2/2 /ds = q1, /du = -q2)
-        endA = (s <= 0 && q1 > 0) || (s >= LA && q1 < 0);
+        endA = holdA || (s <= 0 && q1 > 0) || (s >= LA && q1 < 0);
         endB = (u <= 0 && q2 < 0) || (u >= LB && q2 > 0);
 
         scalar ds = 0, du = 0;
@@ -106,7 +107,7 @@ bool Foam::pointContact::closestPoints
             const scalar m00 = H[0][0], m11 = -H[1][1], m01 = H[0][1];
             if (endA && endB)
             {
-                return true;
+                return !holdA;
             }
             if (endA)
             {

@@ -13,7 +13,9 @@ Class
 
 Description
     Kernel of a point-to-point contact between two beams A and B (paper
-    Sect. 4.4.1): the closest points of their Hermite centrelines, the gap,
+    Sect. 4.4.1), and of a line contact of a slave cell centre of A with a
+    master beam B (Sect. 4.4.2: the same with s held at the cell centre,
+    so that only the projection Eq. 25 and its variation remain): the closest points of their Hermite centrelines, the gap,
     the normal and the contact force on the nodes of both curves with its
     exact linearisation. Like beamFace, it holds only its result.
 
@@ -105,7 +107,9 @@ public:
 
         //- Closest points of A and B by Newton from (s, u); true if it
         //- converged to a minimum of the distance; endA, endB: held at an
-        //- end of the curve
+        //- end of the curve. With holdA, s is held where it is (line
+        //- contact: the projection of the point s of A onto B, Eq. 25);
+        //- false then also if the projection lies at an end of B
         static bool closestPoints
         (
             const hermiteCentreline& A,
@@ -113,7 +117,8 @@ public:
             scalar& s,
             scalar& u,
             bool& endA,
-            bool& endB
+            bool& endB,
+            const bool holdA = false
         );
 
 
