@@ -56,7 +56,7 @@ mkdir -p "$run/tangent_contactBeamEnd/0/uniform"
 cat > "$run/tangent_contactBeamEnd/0/uniform/contactState" <<'EOF2'
 FoamFile { version 2.0; format ascii; class dictionary; object contactState; }
 beamA (beam1); beamB (beam2); s (0.663); u (0.518); normal ((0 -1 0));
-lambda (0); slope (0); active (1);
+lambda (0); active (1);
 EOF2
 
 # Line contact: beam2 nearly parallel to beam1 (1.1 degrees), penetrating

@@ -152,9 +152,8 @@ public:
         scalar lambda;
 
         //- Multiplier and gap of the previous nested update in this step
-        //- (lambdaOld < 0: none yet), and the last secant dg/dlambda (0:
-        //- none yet)
-        scalar lambdaOld, gapOld, slope;
+        //- (lambdaOld < 0: none yet)
+        scalar lambdaOld, gapOld;
 
         bool active;
 
@@ -204,6 +203,10 @@ private:
 
         //- Tracked pairs of the last converged step
         DynamicList<contactPair> stored_;
+
+        //- Relaxation factor of the nested multiplier update (Aitken)
+        scalar relaxation_;
+        scalar relaxationStored_;
 
         //- Multiplier updates in the current step and the last converged
         label updates_;

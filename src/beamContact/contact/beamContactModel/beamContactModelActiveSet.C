@@ -63,7 +63,7 @@ void Foam::beamContactModel::searchPoint
         (
             contactPair
             {
-                false, bA, bB, s, u, k.d, 0, -1, 0, 0,
+                false, bA, bB, s, u, k.d, 0, -1, 0,
                 pointLaw_->active(k.gap, 0), true
             }
         );
@@ -105,7 +105,7 @@ void Foam::beamContactModel::searchLine
             (
                 contactPair
                 {
-                    true, bA, bB, s, u, k.d, 0, -1, 0, 0,
+                    true, bA, bB, s, u, k.d, 0, -1, 0,
                     lineLaw_->active(k.gap, 0), true
                 }
             );
@@ -235,7 +235,6 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         {
             p.lambda = 0;
             p.lambdaOld = -1;
-            p.slope = 0;
         }
         kept.append(p);
     }
@@ -314,10 +313,33 @@ bool Foam::beamContactModel::updateMultipliersNested()
     // Eq. 35, lambda <- lambda - p_n g, assumes dg/dlambda = 1/p_n (a rigid
     // structure) and contracts only by K/(K + p_n) per update (K the
     // stiffness of the structure at the contact, often >> p_n). The update
-    // is lambda <- lambda - g/slope with the secant slope of the last two
-    // (lambda, g) of the contact in this step, else the slope of its last
-    // step, else 1/p_n (Eq. 35): the same fixed point g = 0, reached in a
-    // few updates
+    // is relaxed, lambda <- lambda - omega p_n g, with Aitken's factor
+    // (Irons and Tuck) from the last two updates of the step over all
+    // contacts, omega <- -omega (d0 . (d1 - d0))/|d1 - d0|^2 with d the
+    // plain updates -p_n g: the same fixed point g = 0; for a single
+    // contact it is the secant. The first update of a step takes the
+    // factor of the last one.
+    scalar num = 0, den = 0;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if
+        (
+            p.active && p.valid && L.multipliers() && !L.insideNewton()
+         && p.lambdaOld >= 0
+        )
+        {
+            const scalar d0 = -L.penalty()*p.gapOld;
+            const scalar d1 = -L.penalty()*kernels_[i].gap;
+            num += d0*(d1 - d0);
+            den += sqr(d1 - d0);
+        }
+    }
+    if (den > 0)
+    {
+        relaxation_ = min(max(-relaxation_*num/den, scalar(0.1)), 1e4);
+    }
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
@@ -327,18 +349,9 @@ bool Foam::beamContactModel::updateMultipliersNested()
             continue;
         }
         const scalar g = kernels_[i].gap;
-        if (p.lambdaOld >= 0 && p.lambda != p.lambdaOld)
-        {
-            const scalar slope = (g - p.gapOld)/(p.lambda - p.lambdaOld);
-            if (slope > 0)
-            {
-                p.slope = slope;
-            }
-        }
-        const scalar slope = (p.slope > 0) ? p.slope : 1/L.penalty();
         p.lambdaOld = p.lambda;
         p.gapOld = g;
-        p.lambda = max(scalar(0), p.lambda - g/slope);
+        p.lambda = max(scalar(0), p.lambda - relaxation_*L.penalty()*g);
     }
     ++updates_;
     return true;
@@ -383,6 +396,7 @@ void Foam::beamContactModel::storeState()
         pairs_[i].lambdaOld = -1;
     }
     stored_ = pairs_;
+    relaxationStored_ = relaxation_;
     stepUpdates_ = updates_;
     updates_ = 0;
 }
@@ -391,6 +405,7 @@ void Foam::beamContactModel::storeState()
 void Foam::beamContactModel::restoreState()
 {
     pairs_ = stored_;
+    relaxation_ = relaxationStored_;
     updates_ = 0;
 }
 

@@ -95,7 +95,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     );
     const label n = pairs_.size();
     wordList kind(n), beamA(n), beamB(n);
-    scalarList s(n), u(n), lambda(n), slope(n);
+    scalarList s(n), u(n), lambda(n);
     List<vector> normal(n);
     boolList active(n);
     forAll(pairs_, i)
@@ -108,7 +108,6 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
         u[i] = p.u;
         normal[i] = p.normal;
         lambda[i] = p.lambda;
-        slope[i] = p.slope;
         active[i] = p.active;
     }
     state.add("kind", kind);
@@ -118,7 +117,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("u", u);
     state.add("normal", normal);
     state.add("lambda", lambda);
-    state.add("slope", slope);
+    state.add("relaxation", relaxation_);
     state.add("active", active);
     state.regIOobject::write();
 }
@@ -205,7 +204,8 @@ void Foam::beamContactModel::readState(const Time& runTime)
     const scalarList u(state.get<scalarList>("u"));
     const List<vector> normal(state.get<List<vector>>("normal"));
     const scalarList lambda(state.get<scalarList>("lambda"));
-    const scalarList slope(state.get<scalarList>("slope"));
+    relaxation_ = state.getOrDefault<scalar>("relaxation", 1);
+    relaxationStored_ = relaxation_;
     const boolList active(state.get<boolList>("active"));
 
     const wordList names(beams_.names());
@@ -231,7 +231,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
             contactPair
             {
                 kind[i] == "line", a, b, s[i], u[i], normal[i], lambda[i],
-                -1, 0, slope[i], active[i], true
+                -1, 0, active[i], true
             }
         );
     }
