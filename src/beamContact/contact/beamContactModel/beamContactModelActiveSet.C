@@ -13,6 +13,7 @@ License
 #include "beamContactModel.H"
 #include "contactSearch.H"
 #include "StringStream.H"
+#include "HashTable.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -205,17 +206,38 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     // Tracked pairs: drop those lost (off a beam end, angle too small) or
     // now farther than the search distance, and duplicates (two tracked
     // pairs that have converged to the same points)
+    // (compared within buckets of the same kind, beams and, for line
+    // contacts, slave cell)
     DynamicList<contactPair> kept(pairs_.size());
+    typedef FixedList<label, 4> bucketKey;
+    HashTable<DynamicList<label>, bucketKey, Hash<bucketKey>> buckets;
+    const auto bucket = [&](const contactPair& p)
+    {
+        return bucketKey
+        ({
+            p.line, p.beamA, p.beamB,
+            p.line ? label(p.s/curves_[p.beamA].cellLength()) : 0
+        });
+    };
     const auto known = [&](const contactPair& p)
     {
-        for (const contactPair& q : kept)
+        const auto iter = buckets.cfind(bucket(p));
+        if (iter.found())
         {
-            if (sameContact(p, q))
+            for (const label q : *iter)
             {
-                return true;
+                if (sameContact(p, kept[q]))
+                {
+                    return true;
+                }
             }
         }
         return false;
+    };
+    const auto keep = [&](const contactPair& p)
+    {
+        buckets(bucket(p)).append(kept.size());
+        kept.append(p);
     };
     forAll(pairs_, i)
     {
@@ -236,7 +258,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             p.lambda = 0;
             p.lambdaOld = -1;
         }
-        kept.append(p);
+        keep(p);
     }
 
     // New pairs
@@ -247,7 +269,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         if (!known(p))
         {
             changed = changed || p.active;
-            kept.append(p);
+            keep(p);
         }
     }
 
