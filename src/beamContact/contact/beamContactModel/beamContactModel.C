@@ -148,10 +148,12 @@ void Foam::beamContactModel::readKinds(const dictionary& dict)
 
     // Hysteresis: with both kinds, a tracked contact keeps its kind over
     // the band between maxAngle and minAngle
-    sinMinAngle_ = std::sin(degToRad(minAngle));
-    sinMaxAngle_ = std::sin(degToRad(maxAngle));
-    sinPointKeep_ = lineLaw_.valid() ? sinMaxAngle_ : sinMinAngle_;
-    sinLineKeep_ = pointLaw_.valid() ? sinMinAngle_ : sinMaxAngle_;
+    const bool both = pointLaw_.valid() && lineLaw_.valid();
+    const scalar mid = 0.5*(minAngle + maxAngle);
+    sinPointNew_ = std::sin(degToRad(both ? mid : minAngle));
+    sinLineNew_ = std::sin(degToRad(both ? mid : maxAngle));
+    sinPointKeep_ = std::sin(degToRad(both ? maxAngle : minAngle));
+    sinLineKeep_ = std::sin(degToRad(both ? minAngle : maxAngle));
 }
 
 
@@ -169,8 +171,8 @@ Foam::beamContactModel::beamContactModel
     everyIteration_(false),
     pointLaw_(),
     lineLaw_(),
-    sinMinAngle_(1),
-    sinMaxAngle_(0),
+    sinPointNew_(1),
+    sinLineNew_(0),
     sinPointKeep_(1),
     sinLineKeep_(0),
     twoHalfPass_(true),

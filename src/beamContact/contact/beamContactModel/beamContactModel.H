@@ -181,10 +181,12 @@ private:
         autoPtr<beamContactLaw> pointLaw_;
         autoPtr<beamContactLaw> lineLaw_;
 
-        //- sin of the angles: a new point contact needs at least minAngle,
-        //- a new line contact less than maxAngle; a tracked one keeps its
-        //- kind up to the other threshold (the hysteresis band)
-        scalar sinMinAngle_, sinMaxAngle_;
+        //- sin of the angles. With one kind: point contact from minAngle,
+        //- line contact below maxAngle. With both: a tracked contact keeps
+        //- its kind over the band between maxAngle and minAngle (the
+        //- hysteresis band); a new one in the band is a point contact from
+        //- its middle angle up, else a line contact
+        scalar sinPointNew_, sinLineNew_;
         scalar sinPointKeep_, sinLineKeep_;
 
         //- Line contact: each beam slave in turn (else the slave of a pair

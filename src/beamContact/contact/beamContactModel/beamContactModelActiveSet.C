@@ -58,7 +58,7 @@ void Foam::beamContactModel::searchPoint
         A, B, s, u, beams_[bA].section().radius(),
         beams_[bB].section().radius(), vector::zero, false, false
     );
-    if (k.gap < searchDistance_ && k.sinAngle() >= sinMinAngle_)
+    if (k.gap < searchDistance_ && k.sinAngle() >= sinPointNew_)
     {
         found.append
         (
@@ -100,7 +100,7 @@ void Foam::beamContactModel::searchLine
             A, B, s, u, beams_[bA].section().radius(),
             beams_[bB].section().radius(), vector::zero, true, false
         );
-        if (k.gap < searchDistance_ && k.sinAngle() < sinMaxAngle_)
+        if (k.gap < searchDistance_ && k.sinAngle() < sinLineNew_)
         {
             found.append
             (
@@ -239,6 +239,45 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         buckets(bucket(p)).append(kept.size());
         kept.append(p);
     };
+
+    // A new contact of the other kind within two cells of a kept one of
+    // the same two beams would count the contact twice
+    const auto otherKindNear = [&](const contactPair& p)
+    {
+        if (!p.line)
+        {
+            for (label pass = 0; pass < 2; ++pass)
+            {
+                const label a = pass ? p.beamB : p.beamA;
+                const label b = pass ? p.beamA : p.beamB;
+                const scalar h = curves_[a].cellLength();
+                const label c = label((pass ? p.u : p.s)/h);
+                for (label k = c - 2; k <= c + 2; ++k)
+                {
+                    if (buckets.found(bucketKey({true, a, b, k})))
+                    {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        }
+        const label a = min(p.beamA, p.beamB), b = max(p.beamA, p.beamB);
+        const auto iter = buckets.cfind(bucketKey({false, a, b, 0}));
+        if (iter.found())
+        {
+            for (const label q : *iter)
+            {
+                const contactPair& o = kept[q];
+                const scalar sA = (o.beamA == p.beamA) ? o.s : o.u;
+                if (mag(sA - p.s) < 2*curves_[p.beamA].cellLength())
+                {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
@@ -266,7 +305,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     search(found);
     for (const contactPair& p : found)
     {
-        if (!known(p))
+        if (!known(p) && !otherKindNear(p))
         {
             changed = changed || p.active;
             keep(p);
