@@ -206,9 +206,10 @@ private:
         //- Tracked pairs of the last converged step
         DynamicList<contactPair> stored_;
 
-        //- Relaxation factor of the nested multiplier update (Aitken)
-        scalar relaxation_;
-        scalar relaxationStored_;
+        //- Relaxation factors of the nested multiplier update (Aitken) of
+        //- point and line contacts
+        FixedList<scalar, 2> relaxation_;
+        FixedList<scalar, 2> relaxationStored_;
 
         //- Multiplier updates in the current step and the last converged
         label updates_;

@@ -378,28 +378,41 @@ bool Foam::beamContactModel::updateMultipliersNested()
     // (Irons and Tuck) from the last two updates of the step over all
     // contacts, omega <- -omega (d0 . (d1 - d0))/|d1 - d0|^2 with d the
     // plain updates -p_n g: the same fixed point g = 0; for a single
-    // contact it is the secant. The first update of a step takes the
-    // factor of the last one.
-    scalar num = 0, den = 0;
-    forAll(pairs_, i)
+    // contact it is the secant. The factor changes by at most 2 per update
+    // and is halved when the gaps grew (a jump of the multipliers can throw
+    // Newton off); the first update of a step takes the last factor.
+    // One factor per kind (0 point, 1 line); at most 5 for line contacts,
+    // whose multipliers are coupled along the line: larger factors made
+    // those of the twisted pair (tutorials/lineContact) oscillate
+    const scalar maxRelaxation[2] = {1e4, 5};
+    for (label kind = 0; kind < 2; ++kind)
     {
-        const contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if
-        (
-            p.active && p.valid && L.multipliers() && !L.insideNewton()
-         && p.lambdaOld >= 0
-        )
+        scalar num = 0, den = 0, norm0 = 0, norm1 = 0;
+        forAll(pairs_, i)
         {
-            const scalar d0 = -L.penalty()*p.gapOld;
-            const scalar d1 = -L.penalty()*kernels_[i].gap;
-            num += d0*(d1 - d0);
-            den += sqr(d1 - d0);
+            const contactPair& p = pairs_[i];
+            const beamContactLaw& L = law(p);
+            if
+            (
+                p.line == bool(kind) && p.active && p.valid
+             && L.multipliers() && !L.insideNewton() && p.lambdaOld >= 0
+            )
+            {
+                const scalar d0 = -L.penalty()*p.gapOld;
+                const scalar d1 = -L.penalty()*kernels_[i].gap;
+                num += d0*(d1 - d0);
+                den += sqr(d1 - d0);
+                norm0 += sqr(d0);
+                norm1 += sqr(d1);
+            }
         }
-    }
-    if (den > 0)
-    {
-        relaxation_ = min(max(-relaxation_*num/den, scalar(0.1)), 1e4);
+        if (den > 0)
+        {
+            // At most a factor of 2 per update, halved where the gaps grew
+            scalar& w = relaxation_[kind];
+            const scalar omega = (norm1 > norm0) ? 0.5*w : -w*num/den;
+            w = min(max(min(max(omega, 0.5*w), 2*w), 0.1), maxRelaxation[kind]);
+        }
     }
     forAll(pairs_, i)
     {
@@ -412,7 +425,8 @@ bool Foam::beamContactModel::updateMultipliersNested()
         const scalar g = kernels_[i].gap;
         p.lambdaOld = p.lambda;
         p.gapOld = g;
-        p.lambda = max(scalar(0), p.lambda - relaxation_*L.penalty()*g);
+        p.lambda =
+            max(scalar(0), p.lambda - relaxation_[p.line]*L.penalty()*g);
     }
     ++updates_;
     return true;

@@ -80,6 +80,11 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
 
 void Foam::beamContactModel::writeState(const Time& runTime) const
 {
+    // Multipliers to the last digit whatever the writePrecision (where the
+    // nested update stops within gapTolerance depends on them): the
+    // entries are stored as text at the default precision
+    const unsigned precision = IOstream::defaultPrecision(17);
+
     IOdictionary state
     (
         IOobject
@@ -120,6 +125,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("relaxation", relaxation_);
     state.add("active", active);
     state.regIOobject::write();
+    IOstream::defaultPrecision(precision);
 }
 
 
@@ -204,7 +210,12 @@ void Foam::beamContactModel::readState(const Time& runTime)
     const scalarList u(state.get<scalarList>("u"));
     const List<vector> normal(state.get<List<vector>>("normal"));
     const scalarList lambda(state.get<scalarList>("lambda"));
-    relaxation_ = state.getOrDefault<scalar>("relaxation", 1);
+    relaxation_ =
+        state.getOrDefault<FixedList<scalar, 2>>
+        (
+            "relaxation",
+            FixedList<scalar, 2>(1)
+        );
     relaxationStored_ = relaxation_;
     const boolList active(state.get<boolList>("active"));
 
