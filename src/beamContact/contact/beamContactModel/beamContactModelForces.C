@@ -90,6 +90,11 @@ void Foam::beamContactModel::addPair
     FixedList<label, pointContact::maxNodes> cell, end;
     FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
     FixedList<vector, pointContact::maxNodes> arm;
+
+    // Predictor (first iteration): the change of a prescribed end node
+    // still to be applied, linearised as the beam faces do
+    FixedList<vector, pointContact::maxNodes> dwPrescribed;
+    bool predictor = false;
     for (label n = 0; n < k.nNodes; ++n)
     {
         const bool onA = (n < k.a.size);
@@ -99,6 +104,7 @@ void Foam::beamContactModel::addPair
         Pw[n] = tensor::I;
         Ppsi[n] = Zero;
         arm[n] = Zero;
+        dwPrescribed[n] = Zero;
         if (end[n] >= 0)
         {
             const beam& b = beams_[bi];
@@ -107,6 +113,8 @@ void Foam::beamContactModel::addPair
             Pw[n] = e.Gww;
             Ppsi[n] = e.Gwpsi;
             arm[n] = e.r - (b.r0()[c] + b.w()[c]);
+            dwPrescribed[n] = e.dwPrescribed;
+            predictor = predictor || (magSqr(e.dwPrescribed) > 0);
         }
     }
 
@@ -114,6 +122,20 @@ void Foam::beamContactModel::addPair
     {
         const vector& Fn = k.Fnode[n];
         system.addResidual(cell[n], Fn, arm[n] ^ Fn);
+        if (jac && predictor)
+        {
+            vector dF(Zero);
+            for (label m = 0; m < k.nNodes; ++m)
+            {
+                dF += k.dFnode[n][m] & dwPrescribed[m];
+            }
+            system.addResidual
+            (
+                cell[n],
+                dF,
+                (arm[n] ^ dF) + (dwPrescribed[n] ^ Fn)
+            );
+        }
         if (!jac)
         {
             continue;
