@@ -48,7 +48,10 @@ Description
 
     Pass-through: when a converged step leaves a tracked pair with its
     centrelines on the other side of the normal of the last step, the
-    beams have passed through each other: the step fails.
+    beams have passed through each other: the step fails. So does a step
+    in which a new contact was found already penetrating by more than the
+    smaller radius (the beams crossed within the step, before any search
+    could see them).
 
 Usage
     Optional sub-dictionary \c contact of constant/beamProperties:
@@ -59,7 +62,9 @@ Usage
         searchDistance | margin added to the radii in    | no       | largest
                        | the search (> 0), m             |          | radius
         search         | everyStep or everyIteration     | no       | everyStep
-        pointToPoint   | point contact (below)           | yes      |
+        pointToPoint   | point contact (below)           | one of   |
+        lineToLine     | line contact (\c lineToLine     | the two  |
+                       | below)                          |          |
     \endtable
     \c pointToPoint:
     \table
@@ -76,6 +81,16 @@ Usage
                        | insideNewton                    |          |
         maxUpdates     | augmentedLagrangian: updates    | no       | 50
                        | per step (> 0)                  |          |
+    \endtable
+    \c lineToLine (the same laws; penalty in N/m^2, force per length):
+    \table
+        Property       | Description                     | Required | Default
+        maxAngle       | largest angle of a line contact, | no      | 10
+                       | degrees, in (0, 90); at most    |          |
+                       | minAngle with pointToPoint      |          |
+        law, penalty, ... | as for pointToPoint          | yes      |
+        passes         | twoHalfPass or singlePass (the  | no       | twoHalfPass
+                       | first beam of a pair is slave)  |          |
     \endtable
     Example:
     \verbatim
@@ -219,6 +234,10 @@ private:
         mutable clockTime timer_;
         mutable scalar searchTime_;
 
+        //- Message of a new contact found deeper than a radius in the
+        //- current step (empty if none)
+        string newTooDeep_;
+
         //- Output files (opened at the first writeStep)
         autoPtr<OFstream> contactsFile_;
         autoPtr<OFstream> summaryFile_;
@@ -263,6 +282,12 @@ private:
 
         //- New pairs of the broad and narrow phase
         void search(DynamicList<contactPair>& found) const;
+
+        //- Record a new contact found deeper than the smaller radius
+        void checkNew(const contactPair& p, const pointContact& k);
+
+        //- Warn if a gap is above gapTolerance with no updates left
+        void warnUpdates() const;
 
         //- New point contact of segments kA of beam bA and kB of bB
         void searchPoint

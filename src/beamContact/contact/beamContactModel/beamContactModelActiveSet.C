@@ -30,6 +30,33 @@ bool Foam::beamContactModel::sameContact
 }
 
 
+void Foam::beamContactModel::checkNew
+(
+    const contactPair& p,
+    const pointContact& k
+)
+{
+    const scalar R = min
+    (
+        beams_[p.beamA].section().radius(),
+        beams_[p.beamB].section().radius()
+    );
+    if (p.valid && k.gap < -R && newTooDeep_.empty())
+    {
+        scalar xi;
+        OStringStream os;
+        os  << "A new contact of beams " << beams_[p.beamA].name()
+            << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
+            << beams_[p.beamB].name() << " was found already penetrating by "
+            << -k.gap << " m, more than the radius " << R << " m: the beams"
+            << " have probably passed through each other within the step"
+            << " (pass-through) before the search saw them. Take smaller"
+            << " steps or a larger searchDistance.";
+        newTooDeep_ = os.str();
+    }
+}
+
+
 void Foam::beamContactModel::searchPoint
 (
     const label bA,
@@ -301,6 +328,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     }
 
     // New pairs
+    const label nKept = kept.size();
     DynamicList<contactPair> found;
     search(found);
     for (const contactPair& p : found)
@@ -316,6 +344,10 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
 
     // Kernels of the kept and new pairs
     evaluate();
+    for (label i = nKept; i < pairs_.size(); ++i)
+    {
+        checkNew(pairs_[i], kernels_[i]);
+    }
     return changed;
 }
 
@@ -345,6 +377,36 @@ void Foam::beamContactModel::updateMultipliersInside(const label iteration)
 }
 
 
+void Foam::beamContactModel::warnUpdates() const
+{
+    // A converged step whose multipliers ran out of updates with a gap
+    // still beyond the tolerance
+    scalar worst = 0;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if (p.active && p.valid && L.multipliers())
+        {
+            const scalar g = mag(kernels_[i].gap);
+            if (g >= L.gapTolerance())
+            {
+                worst = max(worst, g);
+            }
+        }
+    }
+    if (worst > 0)
+    {
+        WarningInFunction
+            << "The augmented Lagrangian multipliers used all maxUpdates ("
+            << updates_ << ") of the step with a gap |g| = " << worst
+            << " m still above gapTolerance: the step is accepted as a"
+            << " penalty solution; raise maxUpdates or take smaller steps"
+            << endl;
+    }
+}
+
+
 bool Foam::beamContactModel::updateMultipliersNested()
 {
     // Contacts whose law has multipliers and whose gap is not yet within
@@ -368,6 +430,10 @@ bool Foam::beamContactModel::updateMultipliersNested()
     if (!nestedDue)
     {
         // Inside Newton: not converged until the gaps are
+        if (!insideDue)
+        {
+            warnUpdates();
+        }
         return insideDue;
     }
 
@@ -435,6 +501,10 @@ bool Foam::beamContactModel::updateMultipliersNested()
 
 Foam::string Foam::beamContactModel::passThrough(const scalar t) const
 {
+    if (!newTooDeep_.empty())
+    {
+        return newTooDeep_ + " (time " + Foam::name(t) + ")";
+    }
     OStringStream os;
     forAll(pairs_, i)
     {
@@ -472,6 +542,7 @@ void Foam::beamContactModel::storeState()
     }
     stored_ = pairs_;
     relaxationStored_ = relaxation_;
+    newTooDeep_.clear();
     stepUpdates_ = updates_;
     updates_ = 0;
 }
@@ -481,6 +552,7 @@ void Foam::beamContactModel::restoreState()
 {
     pairs_ = stored_;
     relaxation_ = relaxationStored_;
+    newTooDeep_.clear();
     updates_ = 0;
 }
 

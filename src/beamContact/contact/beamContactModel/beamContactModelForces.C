@@ -48,6 +48,15 @@ void Foam::beamContactModel::evaluatePair(const label i)
       ? (k.sinAngle() <= sinLineKeep_)
       : (k.sinAngle() >= sinPointKeep_);
 
+    // Forces of the current geometry (for the output; addPair adds the
+    // derivatives)
+    const scalar LC = p.line ? curves_[p.beamA].cellLength() : 1;
+    k.forces
+    (
+        LC*law(p).force(k.gap, p.lambda),
+        LC*law(p).stiffness(k.gap, p.lambda),
+        false
+    );
 }
 
 
