@@ -15,7 +15,9 @@ ends to w_y = -0.12 m at t = 6 and back to 0 at t = 12, 120 steps.
   step (printed). (The first solve of a step is the penalty solve whose
   quadratic convergence perpendicularBeams.py checks.)
 - The plain linear penalty 5e4 N/m on the same path stops with the
-  pass-through error (exit 1; the paper: passes through after t = 1.5).
+  pass-through error (exit 1), at t = 1 where the penetration exceeds the
+  radius (the paper: passes through after t = 1.5, where the centrelines
+  cross).
 - Restart of the nested case from t = 6 reproduces the straight run at
   t = 12, multipliers included, to 1e-8 (m, and relative for lambda)."""
 
@@ -96,7 +98,7 @@ with open(log, "w") as f:
     rc = subprocess.call(["beamContactFoam", "-case", case], stdout=f,
                          stderr=subprocess.STDOUT)
 text = open(log).read()
-m = re.search(r"pass-through at time (\S+):", text)
+m = re.search(r"pass-through\)? at time (\S+):", text)
 check(rc == 1 and m is not None, "plain penalty 5e4 N/m: exit %d, %s" %
       (rc, ("'pass-through' at t = %s" % m.group(1)) if m else
        "no pass-through message"))

@@ -526,6 +526,30 @@ Foam::string Foam::beamContactModel::passThrough(const scalar t) const
             return os.str();
         }
     }
+
+    // A penetration beyond the smaller radius puts one centreline inside
+    // the other beam: no longer a contact state
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const scalar R = min
+        (
+            beams_[p.beamA].section().radius(),
+            beams_[p.beamB].section().radius()
+        );
+        if (p.active && p.valid && kernels_[i].gap < -R)
+        {
+            scalar xi;
+            os  << "Contact penetration beyond the radius (pass-through) at"
+                << " time " << t << ": beams " << beams_[p.beamA].name()
+                << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
+                << beams_[p.beamB].name() << " overlap by "
+                << -kernels_[i].gap << " m, more than the radius " << R
+                << " m. Increase the penalty, use the augmented Lagrangian"
+                << " law or take smaller steps.";
+            return os.str();
+        }
+    }
     return string();
 }
 
