@@ -1,10 +1,13 @@
-"""Helpers for the studies of this case (meshStudy, almLoadUnload,
-linearCheck): copy the case into runs/<name> next to this file, change
+"""Helpers for the study scripts of the contact tutorials (meshStudy,
+almLoadUnload, linearCheck, compareALM, minSteps, penetrationStudy): copy
+the case of the calling script into runs/<name> next to it, change
 entries, run beamMesh and beamContactFoam there, read contacts.dat,
-contactSummary.dat and newton.dat, and plot with gnuplot. Standard library
-only. The studies work from any copy of the case once the project's
-environment is sourced (etc/openfoam.env); in the source tree they source it
-themselves."""
+contactSummary.dat, newton.dat and the line forces
+(postProcessing/lineForce/<time>/<beam>.dat), and plot with gnuplot.
+Standard library only. The studies import it from $BEAMCONTACT_DIR/bin (or,
+in the source tree, three folders up) and work from any copy of a case
+once the project's environment is sourced (etc/openfoam.env); in the source
+tree they source it themselves."""
 
 import os
 import re
@@ -12,7 +15,7 @@ import shutil
 import subprocess
 import sys
 
-CASE = os.path.dirname(os.path.abspath(__file__))
+CASE = os.path.dirname(os.path.abspath(sys.argv[0]))
 RUNS = os.path.join(CASE, "runs")
 
 
@@ -148,17 +151,18 @@ def entry(case, path, key):
     return m.group(1).strip()
 
 
-def gnuplot(script):
+def gnuplot(script, size="800,560"):
     """Run a gnuplot script after the terminal set-up of the tutorials'
-    plot scripts (pngcairo if available); returns False without gnuplot."""
+    plot scripts (pngcairo if available, of the given size in pixels);
+    returns False without gnuplot."""
     if not shutil.which("gnuplot"):
         print("gnuplot not found: no plot")
         return False
     probe = subprocess.call(["gnuplot", "-e", "set terminal pngcairo"],
                             stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
-    term = "pngcairo size 800,560 font 'DejaVu Sans,11'" if probe == 0 \
-        else "png size 800,560"
+    term = "pngcairo size %s font 'DejaVu Sans,11'" % size if probe == 0 \
+        else "png size %s" % size
     env = dict(os.environ)
     if not env.get("LC_ALL", env.get("LANG")):
         env["LC_ALL"] = "C.UTF-8"
@@ -176,3 +180,91 @@ def write_csv(path, rows, header=None):
         for r in rows:
             f.write(",".join("" if x is None else "%.12g" % x for x in r)
                     + "\n")
+
+
+def written_times(case):
+    """The times with line forces (postProcessing/lineForce/<time>), sorted."""
+    d = os.path.join(case, "postProcessing", "lineForce")
+    if not os.path.isdir(d):
+        return []
+    return sorted((t for t in os.listdir(d)), key=float)
+
+
+def line_force(case, time, beam):
+    """Rows (dicts s, fx, fy, fz, f, gap) of postProcessing/lineForce/
+    <time>/<beam>.dat: the line force (N/m) and gap (m; searchDistance
+    where there is no contact) per cell centre, s its reference arc
+    length. time: a string as the folder's name, or a number."""
+    d = os.path.join(case, "postProcessing", "lineForce")
+    if not isinstance(time, str):
+        time = min(written_times(case), key=lambda t: abs(float(t) - time))
+    names, rows = None, []
+    with open(os.path.join(d, time, beam + ".dat")) as f:
+        for line in f:
+            if line.startswith("# s"):
+                names = line[1:].split()
+            elif line.strip() and not line.startswith("#"):
+                rows.append(dict(zip(names, map(float, line.split()))))
+    return rows
+
+
+def line_summary(rows, length, searchDistance):
+    """Of the line force rows of a beam: its integral (N, midpoint rule
+    over equal cells), the peaks (f, s) left and right of the middle, the
+    trough (f, s) between them and the smallest gap of a cell in contact
+    (None without contact)."""
+    h = length/len(rows)
+    left = max((r for r in rows if r["s"] < 0.5*length),
+               key=lambda r: r["f"])
+    right = max((r for r in rows if r["s"] > 0.5*length),
+                key=lambda r: r["f"])
+    between = [r for r in rows if left["s"] <= r["s"] <= right["s"]]
+    trough = min(between, key=lambda r: r["f"])
+    gaps = [r["gap"] for r in rows if r["gap"] < searchDistance]
+    return {"integral": h*sum(r["f"] for r in rows),
+            "peaks": ((left["f"], left["s"]), (right["f"], right["s"])),
+            "trough": (trough["f"], trough["s"]),
+            "minGap": min(gaps) if gaps else None}
+
+
+def newton_stats(case):
+    """Newton iterations per converged step of newton.dat: (mean, max,
+    total, number of steps); None without any converged step."""
+    its = [int(r["iterations"]) for r in table(case, "newton.dat")]
+    if not its:
+        return None
+    return sum(its)/len(its), max(its), sum(its), len(its)
+
+
+def wall_clock(case):
+    """The solver's total wall-clock time (s) from log.beamContactFoam, or
+    None (the run did not end normally)."""
+    try:
+        with open(os.path.join(case, "log.beamContactFoam")) as f:
+            m = re.search(r"Wall-clock time:.*total ([0-9.eE+-]+) s", f.read())
+    except IOError:
+        return None
+    return float(m.group(1)) if m else None
+
+
+def failure(case):
+    """The solver's fatal message (first lines) from log.beamContactFoam,
+    or ''."""
+    try:
+        with open(os.path.join(case, "log.beamContactFoam")) as f:
+            text = f.read()
+    except IOError:
+        return ""
+    m = re.search(r"FOAM FATAL (?:IO )?ERROR:\s*\n(.*?)\n\s*\n", text, re.S)
+    return " ".join(m.group(1).split()) if m else ""
+
+
+def reference_file(name):
+    """A reference CSV in $BEAMCONTACT_REFERENCE, the project's
+    tests/reference or ../shared/reference next to the project, or None."""
+    for d in (os.environ.get("BEAMCONTACT_REFERENCE"),
+              os.path.join(top(), "tests", "reference"),
+              os.path.join(top(), "..", "shared", "reference")):
+        if d and os.path.isfile(os.path.join(d, name)):
+            return os.path.join(d, name)
+    return None
