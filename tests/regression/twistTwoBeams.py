@@ -27,7 +27,9 @@ two-half-pass, against Meier et al.'s FE line force
 8 pi, 100 CVs (the paper's finest mesh is 200), 400 steps, quadratic
 penalty 3e4 N/m^2, initial surface gap 0.5 mm:
 - the penalty run reaches t = 4 with the largest penetration 25-45 % of R
-  there (the paper: 30-42 % at 200 CVs)."""
+  there (the paper: 30-42 % at 200 CVs);
+- the augmented Lagrangian run (nested, gapTolerance 5e-6 m, at most 50
+  updates per step) reaches t = 4 with |g| < 1e-5 m at every step."""
 
 import math
 import os
@@ -155,4 +157,18 @@ pen = -summary["minGap"][-1]
 check(abs(tEnd - 4) < 1e-9 and 0.25*R <= pen <= 0.45*R, "8 pi, penalty,"
       " 100 CVs: reached t = %g; largest penetration there %.4g m = %.1f %%"
       " of R (limits t = 4, 25-45 %%)" % (tEnd, pen, 100*pen/R))
+
+case = bc.prepare("lineContact/twistTwoBeams8pi", "twist8pi_alm",
+                  [("system/fvSolution", "maxIterations", 500)])
+law(case, "law augmentedLagrangian; penalty 3e4; gapTolerance 5e-6;"
+    " update nested; maxUpdates 50;")
+bc.run(case)
+summary = bc.table(case, "contactSummary.dat")
+gmax = max(abs(r["gap"]) for r in bc.contacts(case))
+its = [int(i) for i in bc.newton(case)["iterations"]]
+check(abs(summary["time"][-1] - 4) < 1e-9 and gmax < 1e-5, "8 pi,"
+      " augmented Lagrangian, 100 CVs: reached t = %g; largest |g| of an"
+      " active contact %.3g m (limit 1e-5 m); Newton iterations per step"
+      " mean %.1f, max %d" % (summary["time"][-1], gmax,
+                              sum(its)/len(its), max(its)))
 check.done()
