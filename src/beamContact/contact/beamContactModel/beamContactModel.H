@@ -89,8 +89,8 @@ Usage
                        | degrees, in (0, 90); at most    |          |
                        | minAngle with pointToPoint      |          |
         law, penalty, ... | as for pointToPoint          | yes      |
-        passes         | twoHalfPass or singlePass (the  | no       | twoHalfPass
-                       | first beam of a pair is slave)  |          |
+        passes         | twoHalfPass or singlePass (the  | no       | two-
+                       | first beam of a pair is slave)  |          | HalfPass
     \endtable
     Example:
     \verbatim
@@ -118,6 +118,7 @@ Usage
 SourceFiles
     beamContactModel.C
     beamContactModelForces.C
+    beamContactModelSearch.C
     beamContactModelActiveSet.C
     beamContactModelIO.C
 

@@ -15,7 +15,8 @@ Description
     Kernel of a point-to-point contact between two beams A and B (paper
     Sect. 4.4.1), and of a line contact of a slave cell centre of A with a
     master beam B (Sect. 4.4.2: the same with s held at the cell centre,
-    so that only the projection Eq. 25 and its variation remain): the closest points of their Hermite centrelines, the gap,
+    so that only the projection Eq. 25 and its variation remain): the
+    closest points of their Hermite centrelines, the gap,
     the normal and the contact force on the nodes of both curves with its
     exact linearisation. Like beamFace, it holds only its result.
 

@@ -1,0 +1,226 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamContactModel.H"
+#include "contactSearch.H"
+#include "StringStream.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::beamContactModel::sameContact
+(
+    const contactPair& p,
+    const contactPair& q
+) const
+{
+    return
+        p.line == q.line && p.beamA == q.beamA && p.beamB == q.beamB
+     && mag(p.s - q.s) < 1e-6*curves_[p.beamA].cellLength()
+     && mag(p.u - q.u) < 1e-6*curves_[p.beamB].cellLength();
+}
+
+
+void Foam::beamContactModel::checkNew
+(
+    const contactPair& p,
+    const pointContact& k
+)
+{
+    const scalar R = min
+    (
+        beams_[p.beamA].section().radius(),
+        beams_[p.beamB].section().radius()
+    );
+    if (p.valid && k.gap < -R && newTooDeep_.empty())
+    {
+        scalar xi;
+        OStringStream os;
+        os  << "A new contact of beams " << beams_[p.beamA].name()
+            << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
+            << beams_[p.beamB].name() << " was found already penetrating by "
+            << -k.gap << " m, more than the radius " << R << " m: the beams"
+            << " have probably passed through each other within the step"
+            << " (pass-through) before the search saw them. Take smaller"
+            << " steps or a larger searchDistance.";
+        newTooDeep_ = os.str();
+    }
+}
+
+
+void Foam::beamContactModel::searchPoint
+(
+    const label bA,
+    const label kA,
+    const label bB,
+    const label kB,
+    DynamicList<contactPair>& found
+) const
+{
+    const hermiteCentreline& A = curves_[bA];
+    const hermiteCentreline& B = curves_[bB];
+    scalar s = A.segmentMidpoint(kA);
+    scalar u = B.segmentMidpoint(kB);
+    bool endA, endB;
+    if
+    (
+        !pointContact::closestPoints(A, B, s, u, endA, endB)
+     || endA || endB
+    )
+    {
+        return;
+    }
+    pointContact k;
+    k.evaluate
+    (
+        A, B, s, u, beams_[bA].section().radius(),
+        beams_[bB].section().radius(), vector::zero, false, false
+    );
+    if (k.gap < searchDistance_ && k.sinAngle() >= sinPointNew_)
+    {
+        found.append
+        (
+            contactPair
+            {
+                false, bA, bB, s, u, k.d, 0, -1, 0,
+                pointLaw_->active(k.gap, 0), true
+            }
+        );
+    }
+}
+
+
+void Foam::beamContactModel::searchLine
+(
+    const label bA,
+    const label kA,
+    const label bB,
+    const label kB,
+    DynamicList<contactPair>& found
+) const
+{
+    const hermiteCentreline& A = curves_[bA];
+    const hermiteCentreline& B = curves_[bB];
+
+    // Cells whose centres are the nodes kA, kA + 1 of the segment
+    for (label c = max(kA - 1, 0); c <= min(kA, A.nSegments() - 2); ++c)
+    {
+        scalar s = (c + 0.5)*A.cellLength();
+        scalar u = B.segmentMidpoint(kB);
+        bool endA, endB;
+        if (!pointContact::closestPoints(A, B, s, u, endA, endB, true))
+        {
+            continue;
+        }
+        pointContact k;
+        k.evaluate
+        (
+            A, B, s, u, beams_[bA].section().radius(),
+            beams_[bB].section().radius(), vector::zero, true, false
+        );
+        if (k.gap < searchDistance_ && k.sinAngle() < sinLineNew_)
+        {
+            found.append
+            (
+                contactPair
+                {
+                    true, bA, bB, s, u, k.d, 0, -1, 0,
+                    lineLaw_->active(k.gap, 0), true
+                }
+            );
+        }
+    }
+}
+
+
+void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
+{
+    timer_.timeIncrement();
+    // Broad phase: boxes of all segments of beams that may touch another
+    const label n = beams_.size();
+    const auto searched = [&](const label bi)
+    {
+        for (label bj = 0; bj < n; ++bj)
+        {
+            if (allowed_[bi*n + bj])
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+
+    DynamicList<boundBox> boxes;
+    DynamicList<label> group, beamOf, segmentOf;
+    forAll(beams_, bi)
+    {
+        if (!searched(bi))
+        {
+            continue;
+        }
+        const scalar grow =
+            beams_[bi].section().radius() + 0.5*searchDistance_;
+        const hermiteCentreline& c = curves_[bi];
+        for (label k = 0; k < c.nSegments(); ++k)
+        {
+            boundBox bb(c.segmentBox(k));
+            bb.min() -= vector::uniform(grow);
+            bb.max() += vector::uniform(grow);
+            boxes.append(bb);
+            group.append(bi);
+            beamOf.append(bi);
+            segmentOf.append(k);
+        }
+    }
+    DynamicList<labelPair> candidates;
+    contactSearch::overlappingPairs(boxes, group, candidates);
+
+    // Narrow phase: closest points from the segment midpoints
+    for (const labelPair& ij : candidates)
+    {
+        label i = ij.first(), j = ij.second();
+        if (!allowed_[beamOf[i]*n + beamOf[j]])
+        {
+            continue;
+        }
+        if (beamOf[i] > beamOf[j])
+        {
+            std::swap(i, j);
+        }
+        if (pointLaw_.valid())
+        {
+            searchPoint
+            (
+                beamOf[i], segmentOf[i], beamOf[j], segmentOf[j], found
+            );
+        }
+        if (lineLaw_.valid())
+        {
+            // The slave cells of the segment (its end nodes) on the master
+            for (label pass = 0; pass < 2; ++pass)
+            {
+                const label a = pass ? j : i, b = pass ? i : j;
+                if (twoHalfPass_ || slave_[beamOf[a]*n + beamOf[b]])
+                {
+                    searchLine
+                    (
+                        beamOf[a], segmentOf[a], beamOf[b], segmentOf[b],
+                        found
+                    );
+                }
+            }
+        }
+    }
+    searchTime_ += timer_.timeIncrement();
+}
+
+
+// ************************************************************************* //
