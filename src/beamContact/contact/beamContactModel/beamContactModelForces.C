@@ -86,13 +86,14 @@ void Foam::beamContactModel::addPair
 
     // Line contact: the discrete line force f L_C of the slave cell
     const scalar LC = p.line ? curves_[p.beamA].cellLength() : 1;
+    const label nRows = nForcedNodes(i);
     k.forces
     (
         LC*law(p).force(k.gap, p.lambda),
         LC*law(p).stiffness(k.gap, p.lambda),
-        jac
+        jac,
+        nRows
     );
-    const label nRows = nForcedNodes(i);
 
     // Cell, end (or -1) and the derivatives dp/dw, dp/dpsi of every node;
     // the arm r_b - r_C of end nodes

@@ -53,9 +53,16 @@ bool Foam::pointContact::closestPoints
     hermiteCentreline::point a, b;
     scalar H[2][2];
 
-    for (label iter = 0; iter < 40; ++iter)
+    if (holdA)
     {
         A.evaluate(s, a);
+    }
+    for (label iter = 0; iter < 40; ++iter)
+    {
+        if (!holdA)
+        {
+            A.evaluate(s, a);
+        }
         B.evaluate(u, b);
         const vector D(a.r - b.r);
         const scalar q1 = D & a.dr, q2 = D & b.dr;
@@ -174,7 +181,8 @@ void Foam::pointContact::forces
 (
     const scalar f,
     const scalar df,
-    const bool jac
+    const bool jac,
+    const label nRows
 )
 {
     F = f*d;
@@ -226,7 +234,7 @@ void Foam::pointContact::forces
         const tensor dD = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
         dF[j] = K & dD;
     }
-    for (label i = 0; i < nNodes; ++i)
+    for (label i = 0; i < min(nRows, nNodes); ++i)
     {
         const FixedList<vector, maxNodes>& dparam =
             (i < a.size) ? dsdp : dudp;

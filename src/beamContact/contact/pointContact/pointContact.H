@@ -143,8 +143,14 @@ public:
         scalar sinAngle() const;
 
         //- Node forces for the force magnitude f and df/dg, and (if jac)
-        //- their derivatives
-        void forces(const scalar f, const scalar df, const bool jac);
+        //- the derivatives of those of the first nRows nodes
+        void forces
+        (
+            const scalar f,
+            const scalar df,
+            const bool jac,
+            const label nRows = maxNodes
+        );
 };
 
 
