@@ -124,4 +124,29 @@ Foam::vector Foam::dictionaryChecks::getDirection
 }
 
 
+Foam::word Foam::dictionaryChecks::getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& valid
+)
+{
+    const word value(dict.getOrDefault<word>(key, deflt));
+    if (!valid.found(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown " << key << " '" << value << "' for entry '" << key
+            << "' in dictionary " << dict.name() << nl
+            << "Valid choices are (";
+        forAll(valid, i)
+        {
+            FatalIOError << (i ? " " : "") << valid[i];
+        }
+        FatalIOError << ")" << nl << exit(FatalIOError);
+    }
+    return value;
+}
+
+
 // ************************************************************************* //

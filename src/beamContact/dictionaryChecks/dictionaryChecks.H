@@ -65,6 +65,15 @@ label getPositiveLabel(const dictionary& dict, const word& key);
 //- Read a vector that must be non-zero; returned normalised
 vector getDirection(const dictionary& dict, const word& key);
 
+//- Read an optional word that must be one of valid
+word getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& valid
+);
+
 } // End namespace dictionaryChecks
 } // End namespace Foam
 

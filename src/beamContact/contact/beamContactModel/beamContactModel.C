@@ -117,16 +117,11 @@ void Foam::beamContactModel::readKinds(const dictionary& dict)
         const dictionary& d = dictionaryChecks::subDict(dict, "lineToLine");
         lineLaw_ = beamContactLaw::New(d, {"maxAngle", "passes"});
         maxAngle = angle(d, "maxAngle", 10, false);
-        const word passes(d.getOrDefault<word>("passes", "twoHalfPass"));
-        if (passes != "twoHalfPass" && passes != "singlePass")
-        {
-            FatalIOErrorInFunction(d)
-                << "Unknown passes '" << passes << "' for entry 'passes' in"
-                << " dictionary " << d.name() << nl
-                << "Valid passes are (singlePass twoHalfPass)" << nl
-                << exit(FatalIOError);
-        }
-        twoHalfPass_ = (passes == "twoHalfPass");
+        twoHalfPass_ =
+            dictionaryChecks::getChoiceOrDefault
+            (
+                d, "passes", "twoHalfPass", {"singlePass", "twoHalfPass"}
+            ) == "twoHalfPass";
     }
     if (!pointLaw_.valid() && !lineLaw_.valid())
     {
@@ -205,16 +200,11 @@ Foam::beamContactModel::beamContactModel
     searchDistance_ =
         dictionaryChecks::getPositiveOrDefault(dict, "searchDistance", Rmax);
 
-    const word search(dict.getOrDefault<word>("search", "everyStep"));
-    if (search != "everyStep" && search != "everyIteration")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown search '" << search << "' for entry 'search' in"
-            << " dictionary " << dict.name() << nl
-            << "Valid searches are (everyIteration everyStep)" << nl
-            << exit(FatalIOError);
-    }
-    everyIteration_ = (search == "everyIteration");
+    everyIteration_ =
+        dictionaryChecks::getChoiceOrDefault
+        (
+            dict, "search", "everyStep", {"everyIteration", "everyStep"}
+        ) == "everyIteration";
 
     readKinds(dict);
 

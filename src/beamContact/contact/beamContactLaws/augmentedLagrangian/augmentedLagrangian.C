@@ -41,25 +41,20 @@ Foam::beamContactLaws::augmentedLagrangian::augmentedLagrangian
         wordList({"gapTolerance", "update", "maxUpdates"})
     ),
     gapTolerance_(dictionaryChecks::getPositive(dict, "gapTolerance")),
-    insideNewton_(false),
+    insideNewton_
+    (
+        dictionaryChecks::getChoiceOrDefault
+        (
+            dict, "update", "nested", {"insideNewton", "nested"}
+        ) == "insideNewton"
+    ),
     maxUpdates_
     (
         dict.found("maxUpdates")
       ? dictionaryChecks::getPositiveLabel(dict, "maxUpdates")
       : 50
     )
-{
-    const word update(dict.getOrDefault<word>("update", "nested"));
-    if (update != "nested" && update != "insideNewton")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown multiplier update '" << update << "' for entry"
-            << " 'update' in dictionary " << dict.name() << nl
-            << "Valid updates are (insideNewton nested)" << nl
-            << exit(FatalIOError);
-    }
-    insideNewton_ = (update == "insideNewton");
-}
+{}
 
 
 // ************************************************************************* //
