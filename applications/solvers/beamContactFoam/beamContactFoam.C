@@ -98,6 +98,12 @@ int main(int argc, char *argv[])
     checkLoadSteps(runTime);
 
     beamModel beams(mesh);
+    // fvSolution: the newton dictionary (and OpenFOAM's usual entries)
+    dictionaryChecks::checkKeywords
+    (
+        mesh.solutionDict(),
+        {"newton", "solvers", "relaxationFactors"}
+    );
     newtonSolver newton
     (
         dictionaryChecks::subDict(mesh.solutionDict(), "newton")

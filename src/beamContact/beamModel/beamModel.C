@@ -37,7 +37,19 @@ Foam::volVectorField Foam::beamModel::readField
         IOobject::AUTO_WRITE
     );
     beamEndFvPatchVectorField::checkFieldFile(io, mesh);
-    return volVectorField(io, mesh);
+    volVectorField field(io, mesh);
+
+    // W is a displacement (m), Theta a rotation vector (rad, dimensionless)
+    const dimensionSet dims(name == "W" ? dimLength : dimless);
+    if (field.dimensions() != dims)
+    {
+        FatalErrorInFunction
+            << "Entry 'dimensions' " << field.dimensions() << " in file "
+            << io.objectPath() << " must be " << dims << " ("
+            << (name == "W" ? "a displacement in m" : "a rotation in rad")
+            << ")" << nl << exit(FatalError);
+    }
+    return field;
 }
 
 

@@ -51,12 +51,15 @@ Foam::beamCentrelines::circularArc::circularArc(const dictionary& dict)
     sweep_(degToRad(dict.get<scalar>("endAngle")) - phi0_),
     sectionAngle_(degToRad(dict.getOrDefault<scalar>("sectionAngle", 0)))
 {
-    e1_ -= (e1_ & n_)*n_;
-    if (mag(e1_) < 1e-8)
+    // Both are unit vectors here: the reference direction must lie in the
+    // plane of the arc (it was projected silently before)
+    if (mag(e1_ & n_) > 1e-6)
     {
         FatalIOErrorInFunction(dict)
-            << "Entry 'referenceDirection' must not be parallel to 'normal'"
-            << " in dictionary " << dict.name() << nl << exit(FatalIOError);
+            << "Entry 'referenceDirection' " << e1_ << " must be"
+            << " perpendicular to 'normal' " << n_ << " (it gives angle 0"
+            << " in the plane of the arc) in dictionary " << dict.name()
+            << nl << exit(FatalIOError);
     }
     e1_ /= mag(e1_);
     e2_ = n_ ^ e1_;
