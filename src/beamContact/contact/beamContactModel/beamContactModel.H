@@ -311,6 +311,15 @@ private:
             DynamicList<contactPair>& found
         ) const;
 
+        //- Contact forces and smallest gaps per cell (of the line contacts
+        //- only: gaps of their slave cells)
+        void sumCellValues
+        (
+            vectorField& force,
+            scalarField& gap,
+            const bool linesOnly
+        ) const;
+
         //- Cell (global numbering) of node n of the kernel k of pair p
         label nodeCell
         (

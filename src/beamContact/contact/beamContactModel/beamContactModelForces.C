@@ -239,18 +239,21 @@ void Foam::beamContactModel::addTo(beamSystem& system, const bool jac)
 }
 
 
-void Foam::beamContactModel::cellValues
+void Foam::beamContactModel::sumCellValues
 (
     vectorField& force,
-    scalarField& gap
+    scalarField& gap,
+    const bool linesOnly
 ) const
 {
+    force.setSize(beams_.nCells());
+    gap.setSize(beams_.nCells());
     force = Zero;
     gap = searchDistance_;
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
-        if (!p.active || !p.valid)
+        if (!p.active || !p.valid || (linesOnly && !p.line))
         {
             continue;
         }
@@ -260,15 +263,24 @@ void Foam::beamContactModel::cellValues
             force[nodeCell(p, k, n)] += k.Fnode[n];
         }
         scalar xi;
-        for
-        (
-            const label c
-          : {cellOf(p.beamA, p.s, xi), cellOf(p.beamB, p.u, xi)}
-        )
+        const label cA = cellOf(p.beamA, p.s, xi);
+        gap[cA] = min(gap[cA], k.gap);
+        if (!linesOnly)
         {
-            gap[c] = min(gap[c], k.gap);
+            const label cB = cellOf(p.beamB, p.u, xi);
+            gap[cB] = min(gap[cB], k.gap);
         }
     }
+}
+
+
+void Foam::beamContactModel::cellValues
+(
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    sumCellValues(force, gap, false);
 }
 
 

@@ -131,33 +131,16 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
 
 void Foam::beamContactModel::writeLineForces(const Time& runTime) const
 {
-    // Line force per unit length on every cell (the node forces of the
-    // line contacts), and the smallest gap of its slave cell contacts
-    const label nCells = beams_.nCells();
-    vectorField force(nCells, Zero);
-    scalarField gap(nCells, searchDistance_);
-    bool any = false;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        any = any || p.line;
-        if (!p.line || !p.active || !p.valid)
-        {
-            continue;
-        }
-        const pointContact& k = kernels_[i];
-        for (label n = 0; n < nForcedNodes(i); ++n)
-        {
-            force[nodeCell(p, k, n)] += k.Fnode[n];
-        }
-        scalar xi;
-        const label c = cellOf(p.beamA, p.s, xi);
-        gap[c] = min(gap[c], k.gap);
-    }
-    if (!any && !lineLaw_.valid())
+    if (!lineLaw_.valid())
     {
         return;
     }
+
+    // Line force per unit length on every cell (the node forces of the
+    // line contacts), and the smallest gap of its slave cell contacts
+    vectorField force;
+    scalarField gap;
+    sumCellValues(force, gap, true);
 
     const fileName dir
     (
@@ -232,16 +215,22 @@ void Foam::beamContactModel::readState(const Time& runTime)
                 << (a < 0 ? beamA[i] : beamB[i]) << ", which is not in"
                 << " constant/beamProperties" << nl << exit(FatalIOError);
         }
-        if (!allowed_[a*beams_.size() + b])
+        const bool line = (kind[i] == "line");
+        if
+        (
+            !allowed_[a*beams_.size() + b]
+         || !(line ? lineLaw_.valid() : pointLaw_.valid())
+        )
         {
-            // A pair no longer listed in 'pairs'
+            // A pair no longer listed in 'pairs', or of a kind no longer
+            // given
             continue;
         }
         pairs_.append
         (
             contactPair
             {
-                kind[i] == "line", a, b, s[i], u[i], normal[i], lambda[i],
+                line, a, b, s[i], u[i], normal[i], lambda[i],
                 -1, 0, active[i], true
             }
         );

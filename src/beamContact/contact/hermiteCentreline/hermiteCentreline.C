@@ -137,14 +137,6 @@ void Foam::hermiteCentreline::evaluate(const scalar s, point& pt) const
 }
 
 
-Foam::vector Foam::hermiteCentreline::position(const scalar s) const
-{
-    point pt;
-    evaluate(s, pt);
-    return pt.r;
-}
-
-
 Foam::boundBox Foam::hermiteCentreline::segmentBox(const label k) const
 {
     const scalar D = s_[k + 1] - s_[k];

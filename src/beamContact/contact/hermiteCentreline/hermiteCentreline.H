@@ -139,9 +139,6 @@ public:
         //- Position, derivatives and node weights at s (in [0, L])
         void evaluate(const scalar s, point& pt) const;
 
-        //- Position at s
-        vector position(const scalar s) const;
-
         //- Bounding box of segment k (the hull of its Bezier points)
         boundBox segmentBox(const label k) const;
 };
