@@ -137,7 +137,10 @@ def table(case, name, start="0"):
     with open(path) as f:
         for line in f:
             if line.startswith("#"):
-                header = line[1:].split()
+                # The header is the last comment line before the rows;
+                # later ones (the cut-backs of newton.dat) are notes
+                if not rows:
+                    header = line[1:].split()
             elif line.strip():
                 rows.append([float(x) for x in line.split()])
     return {h: [r[i] for r in rows] for i, h in enumerate(header)}
@@ -151,7 +154,10 @@ def contacts(case, start="0"):
     with open(path) as f:
         for line in f:
             if line.startswith("#"):
-                header = line[1:].split()
+                # The header is the last comment line before the rows;
+                # later ones (the cut-backs of newton.dat) are notes
+                if not rows:
+                    header = line[1:].split()
             elif line.strip():
                 row = {}
                 for h, x in zip(header, line.split()):

@@ -313,6 +313,36 @@ void Foam::beamModel::correct
 }
 
 
+Foam::scalar Foam::beamModel::prescribedRotationChange
+(
+    const scalar t0,
+    const scalar t1,
+    word& patchName
+) const
+{
+    scalar change = 0;
+    for (const beam& b : beams_)
+    {
+        for (label e = 0; e < 2; ++e)
+        {
+            const label patchi = endPatch(b, e);
+            const beamEndFvPatchVectorField& bc =
+                refCast<const beamEndFvPatchVectorField>
+                (
+                    Theta_.boundaryField()[patchi]
+                );
+            const scalar d = mag(bc.function(t1) - bc.function(t0));
+            if (bc.fixesValue() && d > change)
+            {
+                change = d;
+                patchName = bc.patch().name();
+            }
+        }
+    }
+    return change;
+}
+
+
 void Foam::beamModel::storeState()
 {
     forAll(beams_, bi)

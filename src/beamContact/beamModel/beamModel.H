@@ -174,6 +174,15 @@ public:
         //- Apply the corrections of a Newton iteration
         void correct(const UList<vector>& dw, const UList<vector>& dpsi);
 
+        //- The largest change (rad) from time t0 to t1 of a prescribed
+        //- end rotation, and the patch it is on
+        scalar prescribedRotationChange
+        (
+            const scalar t0,
+            const scalar t1,
+            word& patchName
+        ) const;
+
         //- Store the state as the last converged one
         void storeState();
 

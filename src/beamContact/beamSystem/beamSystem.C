@@ -101,21 +101,24 @@ Foam::beamSystem::block& Foam::beamSystem::operator()
 }
 
 
-Foam::scalar Foam::beamSystem::residualNorm() const
+Foam::scalar Foam::beamSystem::norm
+(
+    const UList<vector>& a,
+    const UList<vector>& b
+)
 {
-    // Scaled by the largest component: no overflow for huge residuals of
-    // a diverging iterate (inf or nan if a component is)
+    // Scaled by the largest component: no overflow for huge values of a
+    // diverging iterate (inf or nan if a component is)
     scalar scale = 0;
-    forAll(Rn_, i)
+    for (const UList<vector>* v : {&a, &b})
     {
-        scale = max
-        (
-            scale,
-            max(cmptMax(cmptMag(Rn_[i])), cmptMax(cmptMag(Rm_[i])))
-        );
-        if (!(scale < GREAT))
+        for (const vector& x : *v)
         {
-            return scale;
+            scale = max(scale, cmptMax(cmptMag(x)));
+            if (!(scale < GREAT))
+            {
+                return scale;
+            }
         }
     }
     if (scale == 0)
@@ -123,11 +126,20 @@ Foam::scalar Foam::beamSystem::residualNorm() const
         return 0;
     }
     scalar sum = 0;
-    forAll(Rn_, i)
+    for (const UList<vector>* v : {&a, &b})
     {
-        sum += magSqr(Rn_[i]/scale) + magSqr(Rm_[i]/scale);
+        for (const vector& x : *v)
+        {
+            sum += magSqr(x/scale);
+        }
     }
     return scale*::sqrt(sum);
+}
+
+
+Foam::scalar Foam::beamSystem::residualNorm() const
+{
+    return norm(Rn_, Rm_);
 }
 
 

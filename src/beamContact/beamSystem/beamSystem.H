@@ -144,6 +144,25 @@ public:
         //- Euclidean norm of the residual
         scalar residualNorm() const;
 
+        //- Euclidean norms of the force (N) and of the moment (N m)
+        //- equations
+        scalar forceResidualNorm() const
+        {
+            return norm(Rn_);
+        }
+
+        scalar momentResidualNorm() const
+        {
+            return norm(Rm_);
+        }
+
+        //- Euclidean norm of a and b together, scaled against overflow
+        static scalar norm
+        (
+            const UList<vector>& a,
+            const UList<vector>& b = UList<vector>()
+        );
+
         //- Version of the block pattern: a new value at every insertion or
         //- removal of blocks, never one of an earlier pattern or of
         //- another system

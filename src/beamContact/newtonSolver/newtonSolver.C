@@ -12,7 +12,6 @@ License
 
 #include "newtonSolver.H"
 #include "dictionaryChecks.H"
-#include "postProcessingFile.H"
 #include "StringStream.H"
 
 #include <cmath>
@@ -35,31 +34,19 @@ namespace
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::newtonSolver::newtonSolver(const dictionary& dict)
+Foam::newtonSolver::newtonSolver
+(
+    const dictionary& dict,
+    const wordList& otherKeywords
+)
 :
-    maxIterations_
-    (
-        dictionaryChecks::checkKeywords
-        (
-            dict,
-            {
-                "maxIterations", "residualTolerance", "correctionTolerance",
-                "linearSolver"
-            }
-        ).getOrDefault<label>("maxIterations", 25)
-    ),
-    residualTolerance_
-    (
-        dictionaryChecks::getPositive(dict, "residualTolerance")
-    ),
-    correctionTolerance_
-    (
-        dictionaryChecks::getPositive(dict, "correctionTolerance")
-    ),
-    linearSolver_(beamLinearSolver::New(dict)),
+    maxIterations_(25),
+    residualTolerance_(-1),
+    relativeTolerance_(-1),
+    correctionTolerance_(-1),
+    linearSolver_(),
     dw_(),
     dpsi_(),
-    log_(),
     iterations_(0),
     residual_(0),
     correction_(0),
@@ -70,6 +57,15 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
     assemblyTime_(0),
     solveTime_(0)
 {
+    wordList keywords
+    {
+        "maxIterations", "residualTolerance", "relativeTolerance",
+        "correctionTolerance", "linearSolver"
+    };
+    keywords.append(otherKeywords);
+    dictionaryChecks::checkKeywords(dict, keywords);
+
+    maxIterations_ = dict.getOrDefault<label>("maxIterations", 25);
     if (maxIterations_ <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -77,10 +73,81 @@ Foam::newtonSolver::newtonSolver(const dictionary& dict)
             << " must be positive, found " << maxIterations_ << nl
             << exit(FatalIOError);
     }
+    if (dict.found("residualTolerance"))
+    {
+        residualTolerance_ =
+            dictionaryChecks::getPositive(dict, "residualTolerance");
+    }
+    if (dict.found("relativeTolerance") || residualTolerance_ < 0)
+    {
+        relativeTolerance_ = dictionaryChecks::getPositiveOrDefault
+        (
+            dict,
+            "relativeTolerance",
+            1e-8
+        );
+    }
+    if (dict.found("correctionTolerance"))
+    {
+        correctionTolerance_ =
+            dictionaryChecks::getPositive(dict, "correctionTolerance");
+    }
+    else if (relativeTolerance_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'correctionTolerance' missing in dictionary "
+            << dict.name() << ": it is required with 'residualTolerance'"
+            << " unless 'relativeTolerance' is given" << nl
+            << exit(FatalIOError);
+    }
+    linearSolver_ = beamLinearSolver::New(dict);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::newtonSolver::converged
+(
+    const beamModel& model,
+    const beamSystem& system,
+    const scalar dwNorm,
+    const scalar dpsiNorm,
+    const scalar Lmax
+) const
+{
+    bool residual = residual_ < residualTolerance_;
+    if (!residual && relativeTolerance_ > 0)
+    {
+        // The scale: the largest face force and moment of the iterate,
+        // each also from the other through the longest beam length (a pure
+        // moment has no force to compare the force equations with)
+        scalar F = 0;
+        scalar M = 0;
+        for (const beam& b : model.beams())
+        {
+            for (const beamFace& f : b.faces())
+            {
+                F = max(F, mag(f.n));
+                M = max(M, mag(f.m));
+            }
+        }
+        residual =
+            system.forceResidualNorm()
+         <= relativeTolerance_*max(F, M/Lmax)
+         && system.momentResidualNorm()
+         <= relativeTolerance_*max(M, F*Lmax);
+    }
+
+    if (correctionTolerance_ > 0)
+    {
+        return residual && max(dwNorm, dpsiNorm) < correctionTolerance_;
+    }
+    return
+        residual
+     && dwNorm <= relativeTolerance_*Lmax
+     && dpsiNorm <= relativeTolerance_;
+}
+
 
 bool Foam::newtonSolver::solve
 (
@@ -156,11 +223,7 @@ bool Foam::newtonSolver::solve
             << ", |dpsi| = " << dpsiNorm << nl;
         Info().precision(precision);
 
-        if
-        (
-            residual_ < residualTolerance_
-         && correction_ < correctionTolerance_
-        )
+        if (converged(model, system, dwNorm, dpsiNorm, Lmax))
         {
             // End nodes and face resultants of the corrected state; not
             // converged while an end rotation under its moment is not, or
@@ -208,23 +271,6 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
             << ", |phi| = " << correction_ << ").";
     }
     return os.str();
-}
-
-
-void Foam::newtonSolver::writeLog(const Time& runTime)
-{
-    if (!log_.valid())
-    {
-        log_ = postProcessingFile
-        (
-            runTime,
-            "newton.dat",
-            "# time iterations residual correction"
-        );
-    }
-    log_()
-        << runTime.value() << ' ' << iterations_ << ' '
-        << residual_ << ' ' << correction_ << endl;
 }
 
 

@@ -14,32 +14,54 @@ Class
 Description
     Newton-Raphson solution of one pseudo-time (load) step of a beamModel
     (paper Sect. 5): assemble, solve the coupled system, update w
-    additively and Lambda multiplicatively, until |R| < residualTolerance
-    and |phi| = max(|dw|, |dpsi|) < correctionTolerance (Euclidean norms of
-    the residual before and of the correction of an iteration). Logs each
-    iteration as "Newton iteration i: |R| = .., |dw| = .., |dpsi| = ..".
+    additively and Lambda multiplicatively, until the residual (before)
+    and the correction (of an iteration) are small. Logs each iteration as
+    "Newton iteration i: |R| = .., |dw| = .., |dpsi| = .." (Euclidean
+    norms).
+
+    The residual is small when |R| < residualTolerance, or when the norms
+    of the force equations |R_F| (N) and of the moment equations |R_M|
+    (N m) are each below relativeTolerance times a scale of the iterate:
+    F = the largest face force |n| of all beams (loads and reactions pass
+    through the faces), M = the largest face moment |m|, with
+    |R_F| <= relativeTolerance max(F, M/L) and |R_M| <= relativeTolerance
+    max(M, F L) (L the longest beam). The relative criterion fits any
+    units: the same defaults converge a rubber rod in mm and a steel beam
+    in SI. The correction is small when max(|dw|, |dpsi|) <
+    correctionTolerance or, without it, when |dw| <= relativeTolerance L
+    and |dpsi| <= relativeTolerance (rad).
 
     A correction beyond 100 beam lengths or 1e3 rad, or a non-finite |R|,
     ends the step as diverged (before the numbers overflow).
 
 Usage
-    Sub-dictionary \c newton of system/fvSolution:
+    Sub-dictionary \c newton of system/fvSolution (with the entries of
+    loadStepControl):
     \table
         Property            | Description                   | Required | Default
         maxIterations       | iterations per step (> 0)     | no       | 25
-        residualTolerance   | tolerance on |R| (N, N m)     | yes      |
-        correctionTolerance | tolerance on |phi| (m, rad)    | yes      |
+        residualTolerance   | absolute tolerance on |R| (N, N m) | no  | none
+        relativeTolerance   | tolerance on |R_F|, |R_M| relative to the face forces and moments | no | 1e-8 without residualTolerance, else none
+        correctionTolerance | tolerance on |phi| (m, rad) | with residualTolerance alone | relativeTolerance (L, 1 rad)
         linearSolver        | beamLinearSolver type         | no       | blockLU
     \endtable
 
-    Example:
+    Example (any units):
     \verbatim
     newton
     {
         maxIterations        25;
+        relativeTolerance    1e-8;
+        linearSolver         blockLU;
+    }
+    \endverbatim
+
+    Example (absolute tolerances, in the case's units):
+    \verbatim
+    newton
+    {
         residualTolerance    1e-6;
         correctionTolerance  1e-8;
-        linearSolver         blockLU;
     }
     \endverbatim
 
@@ -53,9 +75,8 @@ SourceFiles
 
 #include "beamModel.H"
 #include "beamLinearSolver.H"
-#include "OFstream.H"
-#include "Time.H"
 #include "clockTime.H"
+#include "wordList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,7 +92,10 @@ class newtonSolver
     // Private Data
 
         label maxIterations_;
+
+        //- Tolerances (negative: not used)
         scalar residualTolerance_;
+        scalar relativeTolerance_;
         scalar correctionTolerance_;
 
         //- Linear solver of the coupled system
@@ -80,9 +104,6 @@ class newtonSolver
         //- Corrections
         List<vector> dw_;
         List<vector> dpsi_;
-
-        //- Per-step log file (opened at the first writeLog)
-        autoPtr<OFstream> log_;
 
         //- Statistics of the last solve
         label iterations_;
@@ -105,12 +126,31 @@ class newtonSolver
         scalar solveTime_;
 
 
+    // Private Member Functions
+
+        //- Are the residual of the last assembly and the corrections
+        //- (norms) small?
+        bool converged
+        (
+            const beamModel& model,
+            const beamSystem& system,
+            const scalar dwNorm,
+            const scalar dpsiNorm,
+            const scalar Lmax
+        ) const;
+
+
 public:
 
     // Constructors
 
-        //- Construct from the newton dictionary
-        explicit newtonSolver(const dictionary& dict);
+        //- Construct from the newton dictionary; otherKeywords are the
+        //- entries of the dictionary that others read
+        newtonSolver
+        (
+            const dictionary& dict,
+            const wordList& otherKeywords = wordList()
+        );
 
 
     // Member Functions
@@ -119,10 +159,6 @@ public:
         //- t; true if converged. The first iteration is a predictor: it
         //- applies the change of prescribed end values linearised
         bool solve(beamModel& model, const scalar t, const scalar tPrevious);
-
-        //- Append iterations, |R| and |phi| of the last solve to
-        //- postProcessing/<startTime>/newton.dat
-        void writeLog(const Time& runTime);
 
         label maxIterations() const
         {

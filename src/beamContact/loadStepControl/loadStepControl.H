@@ -1,0 +1,205 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::loadStepControl
+
+Description
+    The pseudo-time (load) loop of beamContactFoam, in the spirit of
+    simpleControl::loop(): each loop() solves the next load step by Newton
+    (newtonSolver, whose first iteration is the predictor and whose last
+    ones hold the augmented Lagrangian updates and the active-set checks)
+    and stores the converged state.
+
+    With adjustTimeStep no (the default) deltaT is fixed and must divide
+    endTime - startTime into whole steps; a step that fails ends the run,
+    as does one that turns a prescribed end rotation by pi or more (an end
+    rotation is known only modulo 2 pi: the turn would be lost).
+
+    With adjustTimeStep yes, deltaT is the first step. A step that fails
+    (no convergence within maxIterations, a singular or non-finite system,
+    divergence, a contact pass-through, an end rotation that does not
+    converge) is retried from the last converged state with the step times
+    cutBackFactor; after a step that converged in at most easyIterations
+    Newton iterations without a cut-back the next step is growthFactor
+    times larger, up to maxDeltaT. Steps end exactly on endTime and, with
+    writeControl adjustableRunTime, on the write times (a step is shortened
+    for that, the next one is not), and a step that would turn a
+    prescribed end rotation by maxRotationStep or more is shortened before
+    it is tried. Below minDeltaT the run stops.
+
+    A run that stops writes the last converged state (unless that is the
+    start time) and exits with a FatalError naming the cause.
+
+    Per step postProcessing/<startTime>/newton.dat gets a row (time,
+    Newton iterations, last |R| and |phi|, the step deltaT and the number
+    of cut-backs before it converged) and a comment line per cut-back
+    (time tried, step, cause). Each written time gets uniform/loadStep
+    with the step that would come next, from which a restart continues.
+
+Usage
+    system/controlDict:
+    \table
+        Property       | Description                          | Required | Default
+        adjustTimeStep | automatic load-step control (switch) | no       | no
+        maxDeltaT      | largest step (> 0)                   | no       | endTime - startTime
+    \endtable
+
+    Sub-dictionary \c newton of system/fvSolution (with the entries of
+    newtonSolver), used with adjustTimeStep yes:
+    \table
+        Property       | Description                          | Required | Default
+        minDeltaT      | smallest step before the run stops (> 0) | no   | 1e-6 endTime
+        cutBackFactor  | step factor after a failure, in (0, 1) | no     | 0.5
+        growthFactor   | step factor after an easy step (>= 1) | no      | 1.5
+        easyIterations | Newton iterations of an easy step (> 0) | no    | 6
+        maxRotationStep | largest turn of a prescribed end rotation in a step (rad, < pi) | no | pi/4
+    \endtable
+
+    Example:
+    \verbatim
+    // system/controlDict
+    deltaT          1;
+    adjustTimeStep  yes;
+    maxDeltaT       0.1;
+    writeControl    adjustableRunTime;
+    writeInterval   0.25;
+
+    // system/fvSolution
+    newton
+    {
+        relativeTolerance   1e-8;
+        minDeltaT           1e-4;
+    }
+    \endverbatim
+
+SourceFiles
+    loadStepControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef loadStepControl_H
+#define loadStepControl_H
+
+#include "newtonSolver.H"
+#include "Time.H"
+#include "OFstream.H"
+#include "autoPtr.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class loadStepControl Declaration
+\*---------------------------------------------------------------------------*/
+
+class loadStepControl
+{
+    // Private Data
+
+        Time& runTime_;
+
+        beamModel& model_;
+
+        newtonSolver newton_;
+
+        //- adjustTimeStep and its entries
+        bool adjust_;
+        scalar maxDeltaT_;
+        scalar minDeltaT_;
+        scalar cutBackFactor_;
+        scalar growthFactor_;
+        label easyIterations_;
+        scalar maxRotationStep_;
+
+        //- The step to try next
+        scalar nextDeltaT_;
+
+        //- Cut-backs before the last step converged
+        label cutBacks_;
+
+        //- postProcessing/<startTime>/newton.dat (opened when first used)
+        autoPtr<OFstream> log_;
+
+        //- Wall-clock seconds of writing
+        clockTime outputTimer_;
+        scalar outputTime_;
+
+
+    // Private Member Functions
+
+        //- The newton dictionary of system/fvSolution
+        static const dictionary& newtonDict(const beamModel& model);
+
+        //- Read the adjustTimeStep entries; check a fixed deltaT
+        void readControls();
+
+        //- The step from the current time: nextDeltaT_ shortened to end on
+        //- endTime and, with writeControl adjustableRunTime, on the next
+        //- write time (evenly: no sliver of a step before it), and so
+        //- that no prescribed end rotation turns by maxRotationStep;
+        //- target is the time the step ends on exactly, or -GREAT
+        scalar stepSize(scalar& target) const;
+
+        //- Solve the step from tPrevious to the current time: empty if
+        //- it converged, else why not
+        string solveStep(const scalar tPrevious);
+
+        //- With adjustTimeStep: <time>/uniform/loadStep, the next step
+        void writeLoadStep() const;
+
+        //- newton.dat, opened at the first use
+        OFstream& log();
+
+        //- Write the last converged state (unless it is the start time)
+        //- and stop with why
+        void stop(const string& why);
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the model, reading system/controlDict and the
+        //- newton dictionary of system/fvSolution
+        loadStepControl(Time& runTime, beamModel& model);
+
+        //- No copy construct
+        loadStepControl(const loadStepControl&) = delete;
+
+
+    // Member Functions
+
+        //- Solve the next load step (with cut-backs) and store it as the
+        //- converged state; false once endTime is reached
+        bool loop();
+
+        //- Write the fields at a write time and at the last step (and
+        //- update them for function objects at every step)
+        void write();
+
+        //- Print the wall-clock times of assembly, contact search, linear
+        //- solver, output and in total
+        void printTimes(const clockTime& wallClock) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
