@@ -118,24 +118,23 @@ bool Foam::newtonSolver::converged
     bool residual = residual_ < residualTolerance_;
     if (!residual && relativeTolerance_ > 0)
     {
-        // The scale: the largest face force and moment of the iterate,
-        // each also from the other through the longest beam length (a pure
-        // moment has no force to compare the force equations with)
-        scalar F = 0;
-        scalar M = 0;
+        // The scale: the largest face force of the iterate, the largest
+        // face moment over the longest beam length (a pure moment has no
+        // force), and the force of a strain of 1e-4 of the stiffest section
+        // (below it the round-off of the strains, eps EA per face, is what
+        // the residual shows)
+        scalar S = 0;
         for (const beam& b : model.beams())
         {
+            S = max(S, 1e-4*cmptMax(b.section().CN()));
             for (const beamFace& f : b.faces())
             {
-                F = max(F, mag(f.n));
-                M = max(M, mag(f.m));
+                S = max(S, max(mag(f.n), mag(f.m)/Lmax));
             }
         }
         residual =
-            system.forceResidualNorm()
-         <= relativeTolerance_*max(F, M/Lmax)
-         && system.momentResidualNorm()
-         <= relativeTolerance_*max(M, F*Lmax);
+            system.forceResidualNorm() <= relativeTolerance_*S
+         && system.momentResidualNorm() <= relativeTolerance_*S*Lmax;
     }
 
     if (correctionTolerance_ > 0)

@@ -21,15 +21,17 @@ Description
 
     The residual is small when |R| < residualTolerance, or when the norms
     of the force equations |R_F| (N) and of the moment equations |R_M|
-    (N m) are each below relativeTolerance times a scale of the iterate:
-    F = the largest face force |n| of all beams (loads and reactions pass
-    through the faces), M = the largest face moment |m|, with
-    |R_F| <= relativeTolerance max(F, M/L) and |R_M| <= relativeTolerance
-    max(M, F L) (L the longest beam). The relative criterion fits any
-    units: the same defaults converge a rubber rod in mm and a steel beam
-    in SI. The correction is small when max(|dw|, |dpsi|) <
-    correctionTolerance or, without it, when |dw| <= relativeTolerance L
-    and |dpsi| <= relativeTolerance (rad).
+    (N m) are below relativeTolerance times a force scale S and S L (L the
+    longest beam): |R_F| <= relativeTolerance S, |R_M| <= relativeTolerance
+    S L. S is the largest of: the face forces |n| of the iterate (loads and
+    reactions pass through the faces), the face moments |m|/L, and the
+    force 1e-4 EA of a strain of 1e-4 of the stiffest section (below it
+    the residual shows the round-off of the strains, about 1e-16 EA per
+    face, not the equilibrium). The relative criterion fits any units: the
+    same defaults converge a rubber rod in mm and a steel beam in SI. The
+    correction is small when max(|dw|, |dpsi|) < correctionTolerance or,
+    without it, when |dw| <= relativeTolerance L and |dpsi| <=
+    relativeTolerance (rad).
 
     A correction beyond 100 beam lengths or 1e3 rad, or a non-finite |R|,
     ends the step as diverged (before the numbers overflow).
@@ -41,7 +43,7 @@ Usage
         Property            | Description                   | Required | Default
         maxIterations       | iterations per step (> 0)     | no       | 25
         residualTolerance   | absolute tolerance on |R| (N, N m) | no  | none
-        relativeTolerance   | tolerance on |R_F|, |R_M| relative to the face forces and moments | no | 1e-8 without residualTolerance, else none
+        relativeTolerance   | tolerance on |R_F|, |R_M| relative to S, S L | no | 1e-8 without residualTolerance, else none
         correctionTolerance | tolerance on |phi| (m, rad) | with residualTolerance alone | relativeTolerance (L, 1 rad)
         linearSolver        | beamLinearSolver type         | no       | blockLU
     \endtable
