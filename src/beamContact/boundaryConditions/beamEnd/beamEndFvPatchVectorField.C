@@ -12,6 +12,7 @@ License
 
 #include "beamEndFvPatchVectorField.H"
 #include "fvMesh.H"
+#include "volFields.H"
 #include "IFstream.H"
 #include "wallPolyPatch.H"
 #include "OSspecific.H"
@@ -46,11 +47,13 @@ void Foam::beamEndFvPatchVectorField::checkFieldFile
     const fvMesh& mesh
 )
 {
-    const fileName path(io.objectPath());
-    if (!isFile(path))
+    // Found as OpenFOAM finds it: the time directory may be named in
+    // another timeFormat ("0" for the start time 0.000 of timeFormat fixed)
+    const fileName path(io.localFilePath(volVectorField::typeName));
+    if (path.empty())
     {
         FatalErrorInFunction
-            << "Cannot find the field file " << path << nl
+            << "Cannot find the field file " << io.objectPath() << nl
             << exit(FatalError);
     }
 
