@@ -46,6 +46,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "sigFpe.H"
 #include "beamModel.H"
 #include "loadStepControl.H"
 #include "clockTime.H"
@@ -65,6 +66,10 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
     #include "createMesh.H"
+
+    // Non-finite numbers are detected and reported (bad input, a failed
+    // load step), not trapped as a signal that ends the run
+    sigFpe::unset();
 
     beamModel beams(mesh);
     loadStepControl loadSteps(runTime, beams);

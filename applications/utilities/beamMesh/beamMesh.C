@@ -37,6 +37,8 @@ Usage
 #include "polyMesh.H"
 #include "wallPolyPatch.H"
 #include "IOdictionary.H"
+#include "sigFpe.H"
+#include "dictionaryChecks.H"
 #include "beamCollection.H"
 
 using namespace Foam;
@@ -54,6 +56,10 @@ int main(int argc, char *argv[])
     #include "setRootCase.H"
     #include "createTime.H"
 
+    // Non-finite numbers are detected and reported (bad input, a failed
+    // load step), not trapped as a signal that ends the run
+    sigFpe::unset();
+
     const IOdictionary properties
     (
         IOobject
@@ -65,6 +71,7 @@ int main(int argc, char *argv[])
             IOobject::NO_WRITE
         )
     );
+    dictionaryChecks::checkDuplicates(properties.objectPath());
     const beamCollection beams(properties);
     const label nSides = beams.nSides();
 

@@ -14,7 +14,67 @@ License
 #include "rotationTools.H"
 #include "dictionaryChecks.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beam::checkScales(const dictionary& dict) const
+{
+    // The products of lengths and stiffnesses that the residual and the
+    // Jacobian are made of, and the length squared of the contact search,
+    // must be finite, normal numbers (and so their inverses): an overflow
+    // or underflow is bad input, not a step to try
+    const scalar L = centreline_->length();
+    const scalar h = L/nCells_;
+    const vector& CN = section_.CN();
+    const vector& CM = section_.CM();
+    const scalar values[] =
+    {
+        L*L, h*h, cmptMax(CN)*h, cmptMin(CN)/h, cmptMax(CM)/h, cmptMin(CM)/h,
+        cmptMax(CN)*h*h, cmptMax(CN)*L*L
+    };
+    bool ok = true;
+    for (const scalar v : values)
+    {
+        ok = ok && std::isnormal(v) && std::isnormal(1/v);
+    }
+    if (ok)
+    {
+        // The rotational against the translational stiffness of a cell:
+        // r^2/(4 h^2) for a round section. Beyond 1e14 either way the
+        // Newton system is singular to machine precision
+        const scalar ratio[] =
+        {
+            cmptMin(CM)/(cmptMax(CN)*h*h), cmptMax(CM)/(cmptMin(CN)*h*h)
+        };
+        if (!(ratio[0] > 1e-14 && ratio[1] < 1e14))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Beam " << name_ << " in dictionary " << dict.name()
+                << ": its bending and torsional stiffnesses (GJ, EI2, EI3)"
+                << " = " << CM << " N m^2 against its axial and shear"
+                << " stiffnesses (EA, kGA, kGA) = " << CN << " N over a"
+                << " cell length " << h << " m differ by a factor "
+                << ratio[0] << " .. " << ratio[1] << " (C_M/(C_N h^2),"
+                << " beyond 1e-14 .. 1e14): the Newton system would be"
+                << " singular to machine precision. Check 'I2', 'I3', 'J',"
+                << " 'A' and 'radius' of the crossSection, and 'nCells'"
+                << nl << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Beam " << name_ << " in dictionary " << dict.name()
+            << ": its length " << L << " m, cell length " << h
+            << " m (nCells " << nCells_ << ") and section stiffnesses"
+            << " (EA, kGA, kGA) = " << CN << " N, (GJ, EI2, EI3) = " << CM
+            << " N m^2 give products beyond the range of floating-point"
+            << " numbers. Check 'length', 'radius' and 'E' (units?)" << nl
+            << exit(FatalIOError);
+    }
+}
+
 
 void Foam::beam::setReference()
 {
@@ -215,7 +275,8 @@ Foam::beam::beam
                 {"nCells", "centreline", "crossSection", "material",
                  "lineLoad", "lineLoadCoeffs"}
             ),
-            "nCells"
+            "nCells",
+            maxCells
         )
     ),
     centreline_
@@ -249,9 +310,10 @@ Foam::beam::beam
 
     if (dict.found("lineLoad"))
     {
-        lineLoad_ = Function1<vector>::New("lineLoad", dict);
+        lineLoad_ = dictionaryChecks::newFunction1(dict, "lineLoad");
     }
 
+    checkScales(dict);
     setReference();
 
     // Faces of the reference state (for the sections before any solve)

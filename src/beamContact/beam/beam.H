@@ -89,6 +89,9 @@ public:
         vector dwPrescribed, dpsiPrescribed;
     };
 
+    //- Largest nCells of a beam (a mesh within memory: about 3 kB a cell)
+    static constexpr label maxCells = 1000000;
+
 
 private:
 
@@ -156,6 +159,10 @@ private:
 
 
     // Private Member Functions
+
+        //- FatalIOError unless the length, cell length and stiffness
+        //- products of the assembly are finite, normal numbers
+        void checkScales(const dictionary& dict) const;
 
         //- Build the reference configuration
         void setReference();

@@ -29,12 +29,12 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     ),
     nCells_(0)
 {
-    if (nSides_ < 3)
+    if (nSides_ < 3 || nSides_ > 1000)
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'crossSectionPoints' in dictionary " << dict.name()
-            << " must be at least 3, found " << nSides_ << nl
-            << exit(FatalIOError);
+            << " must be at least 3 and at most 1000, found " << nSides_
+            << nl << exit(FatalIOError);
     }
 
     const dictionary& beamsDict = dictionaryChecks::subDict(dict, "beams");
@@ -43,10 +43,26 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     DynamicList<word> names;
     for (const entry& e : beamsDict)
     {
-        if (e.keyword()[0] != '_')
+        const keyType& key = e.keyword();
+        if (key[0] == '_')
         {
-            names.append(e.keyword());
+            continue;
         }
+        bool valid = !key.isPattern() && !key.empty();
+        for (const char c : key)
+        {
+            valid = valid && word::valid(c);
+        }
+        if (!valid)
+        {
+            FatalIOErrorInFunction(beamsDict)
+                << "Beam name \"" << key.c_str() << "\" in dictionary "
+                << beamsDict.name() << " is not a valid OpenFOAM word (no"
+                << " spaces, quotes, braces or regular expressions): its"
+                << " patches and cellZone are named after it" << nl
+                << exit(FatalIOError);
+        }
+        names.append(word(key));
     }
     if (names.empty())
     {
@@ -69,6 +85,17 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
             )
         );
         nCells_ += operator[](bi).nCells();
+
+        // The tube mesh within memory: about 1e8 points
+        if (scalar(nCells_ + size())*nSides_ > 1e8)
+        {
+            FatalIOErrorInFunction(dict)
+                << "The beams of " << dict.name() << " up to "
+                << names[bi] << " have " << nCells_ << " cells: with"
+                << " crossSectionPoints " << nSides_ << " their mesh would"
+                << " have more than 1e8 points. Reduce 'nCells' or"
+                << " 'crossSectionPoints'" << nl << exit(FatalIOError);
+        }
     }
 }
 

@@ -37,6 +37,10 @@ Foam::volVectorField Foam::beamModel::readField
         IOobject::AUTO_WRITE
     );
     beamEndFvPatchVectorField::checkFieldFile(io, mesh);
+    dictionaryChecks::checkDuplicates
+    (
+        io.localFilePath(volVectorField::typeName)
+    );
     volVectorField field(io, mesh);
 
     // W is a displacement (m), Theta a rotation vector (rad, dimensionless)
@@ -104,13 +108,61 @@ void Foam::beamModel::checkMesh() const
           && mesh_.cellZones()[zonei].size() == b.nCells()
           && mesh_.cellZones()[zonei][0] == b.start();
     }
-    if (!ok)
+    if (!ok || mesh_.nPoints() != beams_.points()().size())
     {
         FatalIOErrorInFunction(properties_)
             << "The mesh does not match the beams of " << properties_.name()
-            << " (cell numbers or cellZones differ)." << nl
-            << "Run beamMesh after changing " << properties_.name() << nl
-            << exit(FatalIOError);
+            << " (cell numbers, cellZones or crossSectionPoints differ)."
+            << nl << "Run beamMesh after changing " << properties_.name()
+            << nl << exit(FatalIOError);
+    }
+}
+
+
+void Foam::beamModel::checkPoints() const
+{
+    // The tube points of the state (the reference one from constant/, the
+    // written one of a restart) as beamMesh and the solver make them;
+    // within the round-off of ASCII output with 6 digits, well below a
+    // change of geometry
+    const tmp<pointField> tpts(beams_.points());
+    const pointField& expected = tpts();
+    const pointField& pts = mesh_.points();
+    scalar scale = 0;
+    scalar rmin = GREAT;
+    for (const beam& b : beams_)
+    {
+        rmin = min(rmin, b.section().radius());
+    }
+    for (const point& p : expected)
+    {
+        scale = max(scale, cmptMax(cmptMag(p)));
+    }
+    const scalar tol = max(1e-6*scale, 1e-3*rmin);
+
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        const label n = (b.nCells() + 1)*beams_.nSides();
+        scalar worst = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            const label pi = beams_.pointStart(bi) + i;
+            worst = max(worst, mag(pts[pi] - expected[pi]));
+        }
+        if (!(worst <= tol))
+        {
+            FatalIOErrorInFunction(properties_)
+                << "The mesh points of beam " << b.name() << " in "
+                << mesh_.time().relativePath(mesh_.pointsInstance())
+                    /polyMesh::meshSubDir/"points"
+                << " lie up to " << worst << " m from the beam of "
+                << properties_.name() << " (tolerance " << tol << " m): its"
+                << " geometry (centreline, length, direction, radius) was"
+                << " changed after beamMesh, or the points were edited."
+                << nl << "Run beamMesh after changing " << properties_.name()
+                << nl << exit(FatalIOError);
+        }
     }
 }
 
@@ -161,7 +213,14 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     contactGap_(),
     endsFile_()
 {
+    dictionaryChecks::checkDuplicates(properties_.objectPath());
     checkMesh();
+    const bool referencePoints =
+        mesh.pointsInstance() == mesh.time().constant();
+    if (referencePoints)
+    {
+        checkPoints();
+    }
 
     if (properties_.found("contact"))
     {
@@ -219,9 +278,13 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         thetaEndStored_[bi][1] = Theta_.boundaryField()[e][0];
     }
 
-    // End nodes of the initial state; the contacts of a restart, or of a
-    // search
+    // End nodes of the initial state (the points of a restart are of
+    // that); the contacts of a restart, or of a search
     assemble(mesh.time().value(), false);
+    if (!referencePoints)
+    {
+        checkPoints();
+    }
     if (contact_.valid())
     {
         contact_->readState(mesh.time());

@@ -100,6 +100,10 @@ class beamModel
         //- Check that the mesh was made from beamProperties
         void checkMesh() const;
 
+        //- Check that the mesh points are the tube points of the beams'
+        //- state (reference, or written at the restart time)
+        void checkPoints() const;
+
         //- Patch index of an end patch of a beam
         label endPatch(const beam& b, const label e) const;
 

@@ -14,6 +14,8 @@ License
 #include "dictionaryChecks.H"
 #include "mathematicalConstants.H"
 
+#include <cmath>
+
 using namespace Foam::constant::mathematical;
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -108,6 +110,23 @@ Foam::beamSection::beamSection
 
     CN_ = vector(E*A, k*G*A, k*G*A);
     CM_ = vector(G*J, E*I2, E*I3);
+
+    // An overflow or underflow of the stiffnesses is bad input
+    bool ok = true;
+    for (direction d = 0; d < 3; ++d)
+    {
+        ok = ok && std::isnormal(CN_[d]) && std::isnormal(CM_[d]);
+    }
+    if (!ok)
+    {
+        FatalIOErrorInFunction(sectionDict)
+            << "The stiffnesses of the section in " << sectionDict.name()
+            << " and " << materialDict.name() << " are beyond the range of"
+            << " floating-point numbers: (EA, kGA, kGA) = " << CN_
+            << " N, (GJ, EI2, EI3) = " << CM_ << " N m^2 (radius "
+            << radius_ << ", E " << E << "). Check 'radius', 'A', 'I2',"
+            << " 'I3', 'J' and 'E' (units?)" << nl << exit(FatalIOError);
+    }
 }
 
 

@@ -13,6 +13,8 @@ License
 
 #include "dictionaryChecks.H"
 #include "vector.H"
+#include "IFstream.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -91,16 +93,22 @@ Foam::scalar Foam::dictionaryChecks::getPositiveOrDefault
 Foam::label Foam::dictionaryChecks::getPositiveLabel
 (
     const dictionary& dict,
-    const word& key
+    const word& key,
+    const label maxValue
 )
 {
     const label value = dict.get<label>(key);
-    if (value <= 0)
+    if (value <= 0 || value > maxValue)
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in dictionary " << dict.name()
-            << " must be a positive integer, found " << value << nl
-            << exit(FatalIOError);
+            << " must be a positive integer";
+        if (maxValue < labelMax)
+        {
+            FatalIOError << " of at most " << maxValue;
+        }
+        FatalIOError
+            << ", found " << value << nl << exit(FatalIOError);
     }
     return value;
 }
@@ -146,6 +154,65 @@ Foam::word Foam::dictionaryChecks::getChoiceOrDefault
         FatalIOError << ")" << nl << exit(FatalIOError);
     }
     return value;
+}
+
+
+Foam::autoPtr<Foam::Function1<Foam::vector>>
+Foam::dictionaryChecks::newFunction1
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (e && e->isStream())
+    {
+        ITstream& is = e->stream();
+        const token first(is);
+        if (first.isWord() && first.wordToken() == "table")
+        {
+            const List<Tuple2<scalar, vector>> rows(is);
+            label bad = rows.empty() ? 0 : -1;
+            for (label i = 1; i < rows.size() && bad < 0; ++i)
+            {
+                if (!(rows[i].first() > rows[i - 1].first()))
+                {
+                    bad = i;
+                }
+            }
+            if (bad >= 0)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry '" << key << "' in dictionary " << dict.name()
+                    << ": a table needs at least one row ((time value) ..)"
+                    << " and strictly increasing times";
+                if (bad > 0)
+                {
+                    FatalIOError
+                        << "; row " << bad + 1 << " has time "
+                        << rows[bad].first() << " after "
+                        << rows[bad - 1].first();
+                }
+                FatalIOError << nl << exit(FatalIOError);
+            }
+        }
+        is.rewind();
+    }
+    return Function1<vector>::New(key, dict);
+}
+
+
+void Foam::dictionaryChecks::checkDuplicates(const fileName& path)
+{
+    // Read into an existing dictionary: constructing one from the stream
+    // resets the input mode
+    IFstream is(path);
+    dictionary dict;
+    dict.name() = path;
+    const entry::inputMode mode = entry::globalInputMode;
+    entry::globalInputMode = entry::inputMode::ERROR;
+    dict.read(is);
+    entry::globalInputMode = mode;
 }
 
 

@@ -26,6 +26,8 @@ SourceFiles
 #define dictionaryChecks_H
 
 #include "dictionary.H"
+#include "Function1.H"
+#include "fileName.H"
 #include "wordList.H"
 #include "vector.H"
 
@@ -59,8 +61,13 @@ scalar getPositiveOrDefault
     const scalar deflt
 );
 
-//- Read a label that must be > 0
-label getPositiveLabel(const dictionary& dict, const word& key);
+//- Read a label that must be > 0 (and at most maxValue)
+label getPositiveLabel
+(
+    const dictionary& dict,
+    const word& key,
+    const label maxValue = labelMax
+);
 
 //- Read a vector that must be non-zero; returned normalised
 vector getDirection(const dictionary& dict, const word& key);
@@ -73,6 +80,21 @@ word getChoiceOrDefault
     const word& deflt,
     const wordList& valid
 );
+
+//- The Function1<vector> entry key of dict; an inline table (key table
+//- ((t0 v0) (t1 v1) ..)) must be non-empty with strictly increasing times,
+//- else a FatalIOError naming the file and the keyword (OpenFOAM's own
+//- check names neither)
+autoPtr<Function1<vector>> newFunction1
+(
+    const dictionary& dict,
+    const word& key
+);
+
+//- FatalIOError for a keyword given twice in one dictionary of the file
+//- (OpenFOAM would merge or overwrite the two silently: a beam or a patch
+//- given twice would be one)
+void checkDuplicates(const fileName& path);
 
 } // End namespace dictionaryChecks
 } // End namespace Foam

@@ -239,13 +239,22 @@ Foam::scalar Foam::loadStepControl::stepSize(scalar& target) const
 }
 
 
-void Foam::loadStepControl::writeLoadStep() const
+void Foam::loadStepControl::writeTime() const
 {
+    bool ok = runTime_.writeNow();
+    model_.write();
     if (adjust_)
     {
         IOdictionary loadStep(loadStepIO(runTime_, false));
         loadStep.add("deltaT", nextDeltaT_);
-        loadStep.regIOobject::write();
+        ok = loadStep.regIOobject::write() && ok;
+    }
+    if (!ok)
+    {
+        FatalErrorInFunction
+            << "Cannot write time " << runTime_.timeName() << " to "
+            << runTime_.timePath() << " (is the directory writable?)" << nl
+            << exit(FatalError);
     }
 }
 
@@ -309,9 +318,7 @@ void Foam::loadStepControl::stop(const string& why)
     if (converged)
     {
         model_.updateFields();
-        runTime_.writeNow();
-        model_.write();
-        writeLoadStep();
+        writeTime();
     }
 
     FatalErrorInFunction
@@ -448,9 +455,7 @@ void Foam::loadStepControl::write()
     }
     if (write)
     {
-        runTime_.writeNow();
-        model_.write();
-        writeLoadStep();
+        writeTime();
     }
     outputTime_ += outputTimer_.timeIncrement();
 }

@@ -155,8 +155,10 @@ class loadStepControl
         //- it converged, else why not
         string solveStep(const scalar tPrevious);
 
-        //- With adjustTimeStep: <time>/uniform/loadStep, the next step
-        void writeLoadStep() const;
+        //- Write the fields, the points, the contact state and (with
+        //- adjustTimeStep) uniform/loadStep, the next step; FatalError if
+        //- they cannot be written
+        void writeTime() const;
 
         //- newton.dat, opened at the first use
         OFstream& log();

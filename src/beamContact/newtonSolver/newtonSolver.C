@@ -157,6 +157,8 @@ bool Foam::newtonSolver::solve
 {
     singular_ = false;
     diverged_ = false;
+    residual_ = 0;
+    correction_ = 0;
     passThrough_.clear();
 
     // A correction beyond 100 times the longest beam (or 1e3 rad) is
@@ -249,6 +251,17 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
     if (!passThrough_.empty())
     {
         os  << passThrough_.c_str();
+    }
+    else if
+    (
+        (diverged_ || singular_)
+     && !(residual_ < 1e150 && std::isfinite(correction_))
+    )
+    {
+        os  << "Overflow at time " << time << ", Newton iteration "
+            << iterations_ << " (|R| = " << residual_ << ", |phi| = "
+            << correction_ << "). Are the loads and prescribed values"
+            << " within the range of floating-point numbers (units?)";
     }
     else if (diverged_)
     {

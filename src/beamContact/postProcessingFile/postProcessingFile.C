@@ -30,6 +30,13 @@ Foam::autoPtr<Foam::OFstream> Foam::postProcessingFile
     mkDir(dir);
     autoPtr<OFstream> os(new OFstream(dir/name));
     os() << header.c_str() << nl;
+    if (!os().good())
+    {
+        FatalErrorInFunction
+            << "Cannot write " << runTime.relativePath(dir/name)
+            << " in case " << runTime.globalPath()
+            << " (is the directory writable?)" << nl << exit(FatalError);
+    }
     return os;
 }
 

@@ -12,6 +12,7 @@ License
 
 #include "beamEndFvPatchVectorField.H"
 #include "fvMesh.H"
+#include "dictionaryChecks.H"
 #include "volFields.H"
 #include "IFstream.H"
 #include "wallPolyPatch.H"
@@ -185,7 +186,7 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 
     if (!entryName_.empty())
     {
-        function_ = Function1<vector>::New(entryName_, dict);
+        function_ = dictionaryChecks::newFunction1(dict, entryName_);
     }
 
     if (dict.found("value"))
