@@ -13,7 +13,11 @@
 # beam whose end is free (the force folded onto the end cell through the
 # end node), the same next to a clamped end, the end of a beam on another
 # (the closest point held at the end), and line contact of two nearly
-# parallel beams, two-half-pass and single-pass.
+# parallel beams, two-half-pass and single-pass. Partial supports on the
+# curved bend (reference strains Gamma0, K0 non-zero): the twist held
+# (fixedTwist) at one end, a roller (free direction not perpendicular to the
+# chord, so that the beam is held) with an end moment at the other, at the
+# start (sigma = -1) and at the end (+1).
 # Cases in $BEAMCONTACT_RUN (default tests/run)/tangent_<case>.
 run="${BEAMCONTACT_RUN:-$(cd "$(dirname "$0")/../.." && pwd)/tests/run}"
 case "$run" in /*) ;; *) run="$PWD/$run" ;; esac
@@ -75,7 +79,36 @@ open(sys.argv[1], "w").write(text)
 PYEOF
 done
 
-for c in arcCantilever rollUp followerLoad contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass
+# supportsCase <name> <start W> <start Theta> <end W> <end Theta>
+supportsCase()
+{
+    local dir=$run/tangent_$1
+    rm -rf "$dir" && mkdir -p "$dir"
+    cp -r tutorials/beams/arcCantilever/{0,constant,system} "$dir"
+    rm -rf "$dir/constant/polyMesh"
+    python3 - "$dir" "$2" "$3" "$4" "$5" <<'PYEOF'
+import sys
+sys.path.insert(0, "tests/lib")
+import beamcase as bc
+d = sys.argv[1]
+bc.replace_patch(d, "W", "cantilever_start", sys.argv[2])
+bc.replace_patch(d, "Theta", "cantilever_start", sys.argv[3])
+bc.replace_patch(d, "W", "cantilever_end", sys.argv[4])
+bc.replace_patch(d, "Theta", "cantilever_end", sys.argv[5])
+PYEOF
+}
+supportsCase supportsTwistStart \
+    "type fixedDisplacement; displacement constant (0 0 0);" \
+    "type fixedTwist;" \
+    "type roller; direction (0 0.6 0.8);" \
+    "type deadMoment; moment constant (300 -200 500);"
+supportsCase supportsTwistEnd \
+    "type roller; direction (0.6 0 0.8);" \
+    "type deadMoment; moment constant (-300 200 400);" \
+    "type fixedDisplacement; displacement constant (0 0 0);" \
+    "type fixedTwist;"
+
+for c in arcCantilever rollUp followerLoad supportsTwistStart supportsTwistEnd contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass
 do
     dir=$run/tangent_$c
     if [ ! -d "$dir" ]

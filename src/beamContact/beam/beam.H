@@ -46,6 +46,7 @@ Usage
 SourceFiles
     beam.C
     beamEnds.C
+    beamSupports.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -59,6 +60,7 @@ SourceFiles
 #include "Function1.H"
 #include "vectorField.H"
 #include "tensorField.H"
+#include "stringList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -160,7 +162,39 @@ private:
         //- Build the reference configuration
         void setReference();
 
-        //- Update the end node of end e (0, 1) at time t
+        //- Record (and report once) an end rotation whose solve did not
+        //- converge: residual, half-cell rotation phi (rad), time
+        void checkEndConverged
+        (
+            const label e,
+            const scalar residual,
+            const scalar phi,
+            const scalar t
+        );
+
+        //- Rotation of end node e from the end-face moment mb (spatial,
+        //- sign of the face); returns d(dpsi_b)/d(dpsi_C)
+        tensor momentEnd
+        (
+            const label e,
+            const tensor& LambdaC,
+            const scalar sigma,
+            const scalar Lf,
+            const vector& mb,
+            const scalar t
+        );
+
+        //- Rotation of end node e with the twist held and no bending
+        //- moment (fixedTwist); returns d(dpsi_b)/d(dpsi_C)
+        tensor twistEnd
+        (
+            const label e,
+            const tensor& LambdaC,
+            const scalar sigma,
+            const scalar Lf,
+            const scalar t
+        );
+
         //- End node at time t; prescribed values taken at tPrescribed,
         //- their change from there to t kept in dw/dpsiPrescribed
         void updateEnd
@@ -173,6 +207,11 @@ private:
         //- Evaluate all faces of the current state and, given a system,
         //- add their contributions to it
         void evaluateFaces(beamSystem* system, const bool jac);
+
+        //- The rigid-body motions of the reference configuration that
+        //- the end conditions leave free, described for a message
+        //- (empty: the beam is held)
+        stringList freeMotions() const;
 
         //- Add the contributions of face fi to the residual/Jacobian
         void addFace(const label fi, beamSystem& system, const bool jac) const;
@@ -284,6 +323,11 @@ public:
                 const beamEndFvPatchVectorField& thetaStart,
                 const beamEndFvPatchVectorField& thetaEnd
             );
+
+            //- FatalIOError (naming the field files and the end patches)
+            //- if the end conditions leave a rigid-body motion of the
+            //- reference configuration free (beamSupports.C)
+            void checkSupports() const;
 
             //- Set the state from cell displacements and rotation vectors
             void setState(const vectorField& w, const vectorField& theta);

@@ -219,6 +219,15 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         thetaEndStored_[bi][1] = Theta_.boundaryField()[e][0];
     }
 
+    // A beam that cannot be held through contact must be held by its ends
+    forAll(beams_, bi)
+    {
+        if (!contact_.valid() || !contact_->paired(bi))
+        {
+            beams_[bi].checkSupports();
+        }
+    }
+
     // End nodes of the initial state; the contacts of a restart, or of a
     // search
     assemble(mesh.time().value(), false);

@@ -124,6 +124,25 @@ Foam::vector Foam::dictionaryChecks::getDirection
 }
 
 
+Foam::vector Foam::dictionaryChecks::getUnitVector
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const vector v = dict.get<vector>(key);
+    if (!(mag(mag(v) - 1) <= 1e-6))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' in dictionary " << dict.name()
+            << " must be a unit vector (|" << key << "| = 1), found " << v
+            << " of magnitude " << mag(v) << nl
+            << exit(FatalIOError);
+    }
+    return v/mag(v);
+}
+
+
 Foam::word Foam::dictionaryChecks::getChoiceOrDefault
 (
     const dictionary& dict,

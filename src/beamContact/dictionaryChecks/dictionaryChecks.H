@@ -65,6 +65,10 @@ label getPositiveLabel(const dictionary& dict, const word& key);
 //- Read a vector that must be non-zero; returned normalised
 vector getDirection(const dictionary& dict, const word& key);
 
+//- Read a vector that must be a unit vector (|v| = 1 within 1e-6);
+//- returned normalised to round-off
+vector getUnitVector(const dictionary& dict, const word& key);
+
 //- Read an optional word that must be one of valid
 word getChoiceOrDefault
 (

@@ -26,17 +26,33 @@ namespace Foam
 
 // * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
+Foam::HashTable<Foam::beamEndFvPatchVectorField::role>&
+Foam::beamEndFvPatchVectorField::conditions()
+{
+    // Constructed on first use: the types register during static
+    // initialisation, in any order of the translation units
+    static HashTable<role> table;
+    return table;
+}
+
+
 Foam::wordList Foam::beamEndFvPatchVectorField::validTypes
 (
     const word& fieldName
 )
 {
-    if (fieldName == "Theta")
+    const role own =
+        (fieldName == "Theta") ? role::rotation : role::translation;
+    wordList types;
+    forAllConstIters(conditions(), iter)
     {
-        return wordList({"fixedRotation", "deadMoment", "free"});
+        if (iter.val() == own || iter.val() == role::any)
+        {
+            types.append(iter.key());
+        }
     }
-    return
-        wordList({"fixedDisplacement", "deadForce", "followerForce", "free"});
+    Foam::sort(types);
+    return types;
 }
 
 
@@ -111,7 +127,8 @@ void Foam::beamEndFvPatchVectorField::checkFieldFile
 void Foam::beamEndFvPatchVectorField::checkInput
 (
     const dictionary& dict,
-    const role r
+    const role r,
+    const wordList& keywords
 ) const
 {
     const word& fieldName = internalField().name();
@@ -132,6 +149,7 @@ void Foam::beamEndFvPatchVectorField::checkInput
     }
 
     wordList valid({"type", "value", "patchType"});
+    valid.append(keywords);
     if (!entryName_.empty())
     {
         valid.append(entryName_);
@@ -153,6 +171,16 @@ void Foam::beamEndFvPatchVectorField::checkInput
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
+Foam::beamEndFvPatchVectorField::addCondition::addCondition
+(
+    const word& typeName,
+    const role r
+)
+{
+    conditions().set(typeName, r);
+}
+
+
 Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 (
     const fvPatch& p,
@@ -171,14 +199,15 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
     const DimensionedField<vector, volMesh>& iF,
     const dictionary& dict,
     const word& entryName,
-    const role r
+    const role r,
+    const wordList& keywords
 )
 :
     fvPatchVectorField(p, iF, dict, false),
     entryName_(entryName),
     function_()
 {
-    checkInput(dict, r);
+    checkInput(dict, r, keywords);
 
     if (!entryName_.empty())
     {
@@ -235,6 +264,23 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tensor Foam::beamEndFvPatchVectorField::held(const vector& axis) const
+{
+    switch (holds())
+    {
+        case hold::all:
+            return tensor::I;
+        case hold::allButDirection:
+            return tensor::I - sqr(freeDirection());
+        case hold::twist:
+            return sqr(axis);
+        case hold::none:
+            break;
+    }
+    return Zero;
+}
+
 
 Foam::vector Foam::beamEndFvPatchVectorField::function(const scalar t) const
 {

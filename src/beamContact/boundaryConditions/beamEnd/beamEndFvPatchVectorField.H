@@ -16,20 +16,25 @@ Description
     (\c <beam>_start, \c <beam>_end) in 0/W (translational condition) and
     0/Theta (rotational condition).
 
-    A condition either prescribes the kinematic value (displacement, or
-    rotation vector of the total rotation) or the load (force, moment) on
-    the end face. Values and loads are Function1s of time. The patch value
-    is the end-face displacement or rotation vector, written for output.
+    A condition holds all, some or none of the components of its field at
+    the end face: it prescribes the kinematic value (displacement, or
+    rotation vector of the total rotation), holds some components and
+    leaves the load-free rest (roller, fixedTwist), or prescribes the load
+    (force, moment). Values and loads are Function1s of time. The patch
+    value is the end-face displacement or rotation vector, written for
+    output.
 
-    Translational types (0/W): fixedDisplacement, deadForce, followerForce,
-    free. Rotational types (0/Theta): fixedRotation, deadMoment, free.
+    The conditions register themselves with their field (role) when the
+    library is loaded; the valid types of the error messages are that
+    registry (beamEndCondition.H: fixedDisplacement, deadForce,
+    followerForce, fixedRotation, fixedTwist, deadMoment, free; roller).
     The lateral \c surface patch takes \c free in both fields (any other
     type there is an error); its values are the cell values and are not
     written.
 
 Usage
-    Entries common to all end conditions (each type adds its Function1
-    entry, see its own Usage table):
+    Entries common to all end conditions (each type adds its own entries,
+    see beamEndCondition.H and rollerFvPatchVectorField.H):
     \table
         Property     | Description                          | Required | Default
         type         | condition type (above)               | yes      |
@@ -51,6 +56,7 @@ SourceFiles
 
 #include "fvPatchFields.H"
 #include "Function1.H"
+#include "HashTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -70,6 +76,25 @@ public:
     //- Which field a condition belongs to
     enum class role { translation, rotation, any };
 
+    //- What a condition holds of its field at the end face
+    enum class hold
+    {
+        none,               //!< nothing: the load is prescribed
+        all,                //!< every component: the value is prescribed
+        allButDirection,    //!< every displacement component except the
+                            //!< one along freeDirection() (zero force)
+        twist               //!< the twist only (zero bending moment)
+    };
+
+    //- Registers an end condition type with its role (one static object
+    //- per type, made by makeBeamEndCondition)
+    class addCondition
+    {
+    public:
+
+        addCondition(const word& typeName, const role r);
+    };
+
 
 private:
 
@@ -84,8 +109,16 @@ private:
 
     // Private Member Functions
 
+        //- The registered condition types and their roles
+        static HashTable<role>& conditions();
+
         //- Check the dictionary keywords and the field of this condition
-        void checkInput(const dictionary& dict, const role r) const;
+        void checkInput
+        (
+            const dictionary& dict,
+            const role r,
+            const wordList& keywords
+        ) const;
 
 
 public:
@@ -97,6 +130,7 @@ public:
     // Static Member Functions
 
         //- Valid condition types for the field W (translation) or Theta
+        //- (sorted)
         static wordList validTypes(const word& fieldName);
 
         //- Check the boundaryField of a field file before it is read:
@@ -114,14 +148,16 @@ public:
         );
 
         //- Construct from patch, internal field, dictionary, the name of
-        //- the Function1 entry (may be empty) and the role
+        //- the Function1 entry (may be empty), the role and the keywords
+        //- the derived type reads itself
         beamEndFvPatchVectorField
         (
             const fvPatch&,
             const DimensionedField<vector, volMesh>&,
             const dictionary&,
             const word& entryName,
-            const role r
+            const role r,
+            const wordList& keywords = wordList()
         );
 
         //- Construct by mapping onto a new patch
@@ -146,14 +182,26 @@ public:
 
     // Member Functions
 
-        //- Does the condition prescribe the kinematic value?
-        virtual bool fixesValue() const = 0;
+        //- What the condition holds
+        virtual hold holds() const = 0;
 
         //- Is the load a follower load (rotates with the end face)?
         virtual bool follower() const
         {
             return false;
         }
+
+        //- The unit direction left free by hold::allButDirection (zero
+        //- for the other conditions)
+        virtual vector freeDirection() const
+        {
+            return Zero;
+        }
+
+        //- The held components as a projector: identity (all), I - d d
+        //- (allButDirection), a a for the twist about the unit axis a, or
+        //- zero (none)
+        tensor held(const vector& axis) const;
 
         //- Prescribed value or load at time t (zero without a function)
         vector function(const scalar t) const;

@@ -228,4 +228,18 @@ Foam::label Foam::beamContactModel::nActive() const
 }
 
 
+bool Foam::beamContactModel::paired(const label bi) const
+{
+    const label n = beams_.size();
+    for (label j = 0; j < n; ++j)
+    {
+        if (allowed_[bi*n + j])
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 // ************************************************************************* //

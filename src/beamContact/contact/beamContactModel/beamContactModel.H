@@ -353,6 +353,9 @@ public:
         //- Number of active contacts
         label nActive() const;
 
+        //- Does beam bi pair with any other beam (may contact hold it)?
+        bool paired(const label bi) const;
+
         //- Is the active set updated at every iteration?
         bool everyIteration() const
         {

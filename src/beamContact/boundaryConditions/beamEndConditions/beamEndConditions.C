@@ -10,14 +10,19 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "followerForceFvPatchVectorField.H"
-#include "addToRunTimeSelectionTable.H"
+#include "beamEndConditions.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    makePatchTypeField(fvPatchVectorField, followerForceFvPatchVectorField);
+    makeBeamEndCondition(fixedDisplacement);
+    makeBeamEndCondition(deadForce);
+    makeBeamEndCondition(followerForce);
+    makeBeamEndCondition(fixedRotation);
+    makeBeamEndCondition(fixedTwist);
+    makeBeamEndCondition(deadMoment);
+    makeBeamEndCondition(free);
 }
 
 

@@ -9,38 +9,44 @@ License
     This file is part of beamContact, built on OpenFOAM, and is distributed
     under the GNU General Public License version 3 or later.
 Class
-    Foam::freeFvPatchVectorField
+    Foam::rollerFvPatchVectorField
 
 Description
-    Free (unloaded) beam end in 0/W or 0/Theta; also the condition of the
-    lateral surface patch.
+    Roller support of a beam end face (in 0/W): the end-face displacement
+    is held at zero except along one fixed (spatial) unit direction d, along
+    which the end is free and carries no force: w_end = s d with
+    d . n_end = 0. The rotation is given in 0/Theta as for any end (free for
+    a plain roller, fixedTwist to hold the twist too).
 
 Usage
     \table
-        Property     | Description                        | Required | Default
-        type         | free                     | yes      |
-
+        Property     | Description                          | Required | Default
+        type         | roller                               | yes      |
+        direction    | the free direction d, a unit vector  | yes      |
+                     | (|d| = 1 within 1e-6)                |          |
     \endtable
 
-    Example of the boundary condition specification:
+    Example of the boundary condition specification (a beam along x that
+    may slide along its axis at this end):
     \verbatim
-    surface
+    beam_end
     {
-        type            free;
+        type            roller;
+        direction       (1 0 0);
     }
     \endverbatim
 
 SeeAlso
     Foam::beamEndFvPatchVectorField
-    Foam::Function1Types
+    beamEndConditions.H
 
 SourceFiles
-    freeFvPatchVectorField.C
+    rollerFvPatchVectorField.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef freeFvPatchVectorField_H
-#define freeFvPatchVectorField_H
+#ifndef rollerFvPatchVectorField_H
+#define rollerFvPatchVectorField_H
 
 #include "beamEndFvPatchVectorField.H"
 
@@ -50,76 +56,67 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-            Class freeFvPatchVectorField Declaration
+                  Class rollerFvPatchVectorField Declaration
 \*---------------------------------------------------------------------------*/
 
-class freeFvPatchVectorField
+class rollerFvPatchVectorField
 :
     public beamEndFvPatchVectorField
 {
+    // Private Data
+
+        //- The free unit direction
+        vector direction_;
+
+
 public:
 
     //- Runtime type information
-    TypeName("free");
+    TypeName("roller");
 
 
     // Constructors
 
         //- Construct from patch and internal field
-        freeFvPatchVectorField
+        rollerFvPatchVectorField
         (
             const fvPatch& p,
             const DimensionedField<vector, volMesh>& iF
-        )
-        :
-            beamEndFvPatchVectorField(p, iF)
-        {}
+        );
 
         //- Construct from patch, internal field and dictionary
-        freeFvPatchVectorField
+        rollerFvPatchVectorField
         (
             const fvPatch& p,
             const DimensionedField<vector, volMesh>& iF,
             const dictionary& dict
-        )
-        :
-            beamEndFvPatchVectorField(p, iF, dict, "", role::any)
-        {}
+        );
 
         //- Construct by mapping onto a new patch
-        freeFvPatchVectorField
+        rollerFvPatchVectorField
         (
-            const freeFvPatchVectorField& ptf,
+            const rollerFvPatchVectorField& ptf,
             const fvPatch& p,
             const DimensionedField<vector, volMesh>& iF,
             const fvPatchFieldMapper& mapper
-        )
-        :
-            beamEndFvPatchVectorField(ptf, p, iF, mapper)
-        {}
+        );
 
         //- Copy construct
-        freeFvPatchVectorField(const freeFvPatchVectorField& ptf)
-        :
-            beamEndFvPatchVectorField(ptf)
-        {}
+        rollerFvPatchVectorField(const rollerFvPatchVectorField& ptf);
 
         //- Copy construct setting internal field reference
-        freeFvPatchVectorField
+        rollerFvPatchVectorField
         (
-            const freeFvPatchVectorField& ptf,
+            const rollerFvPatchVectorField& ptf,
             const DimensionedField<vector, volMesh>& iF
-        )
-        :
-            beamEndFvPatchVectorField(ptf, iF)
-        {}
+        );
 
         //- Construct and return a clone
         virtual tmp<fvPatchVectorField> clone() const
         {
             return tmp<fvPatchVectorField>
             (
-                new freeFvPatchVectorField(*this)
+                new rollerFvPatchVectorField(*this)
             );
         }
 
@@ -131,18 +128,27 @@ public:
         {
             return tmp<fvPatchVectorField>
             (
-                new freeFvPatchVectorField(*this, iF)
+                new rollerFvPatchVectorField(*this, iF)
             );
         }
 
 
     // Member Functions
 
-        //- Does the condition prescribe the kinematic value?
-        virtual bool fixesValue() const
+        //- Holds every displacement component but the free one
+        virtual hold holds() const
         {
-            return false;
+            return hold::allButDirection;
         }
+
+        //- The free unit direction
+        virtual vector freeDirection() const
+        {
+            return direction_;
+        }
+
+        //- Write
+        virtual void write(Ostream&) const;
 };
 
 
