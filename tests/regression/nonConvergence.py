@@ -24,9 +24,11 @@ Cases (roll-up tutorial, every regular step takes 5 Newton iterations):
               nothing else is written.
   firstStep:  maxIterations 2: the very first step fails; nothing but 0/
               exists afterwards and 0/ is unchanged.
-  unsupported: the clamp's translation left free (rigid-body motion): the
-              linear system is singular; the run must say so (not "did
-              not converge"), exit 1 and write nothing."""
+  unsupported: the clamp's translation left free (rigid-body motion): a
+              beam in no contact pair is checked before the first step
+              (beam::checkSupports); the run must name the free motion
+              and the file 0/W (not "did not converge"), exit 1 and write
+              nothing."""
 
 import hashlib
 import math
@@ -191,7 +193,8 @@ bc.run(case, apps=("beamMesh",))
 zero = digest(os.path.join(case, "0"))
 rc, log = solve(case)
 msg = " ".join(log.split())
-m = re.search(r"Singular linear system at time 0\.025.*?motion.*?\?", msg)
+m = re.search(r"beam 'cantilever': a translation in any direction is free"
+              r".*?file: \S*nonConvergence_unsupported/0/W", msg)
 check(free != text and m is not None
       and "did not converge" not in msg,
       "unsupported: message: %s" % (m.group(0) if m else msg[-200:]))
