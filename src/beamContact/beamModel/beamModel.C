@@ -403,8 +403,10 @@ Foam::scalar Foam::beamModel::prescribedRotationChange
                 (
                     Theta_.boundaryField()[patchi]
                 );
+            const bool held =
+                bc.holds() == beamEndFvPatchVectorField::hold::all;
             const scalar d = mag(bc.function(t1) - bc.function(t0));
-            if (bc.fixesValue() && d > change)
+            if (held && d > change)
             {
                 change = d;
                 patchName = bc.patch().name();

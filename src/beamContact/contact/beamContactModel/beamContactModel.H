@@ -175,6 +175,10 @@ public:
 
         //- Were the closest points found in the last evaluation?
         bool valid;
+
+        //- Has a convergence check of this step switched the pair on or
+        //- off? (A second switch is refused: the active set cannot cycle)
+        bool switched;
     };
 
 

@@ -105,9 +105,22 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             changed = changed || p.active;
             continue;
         }
-        const bool active =
+        bool active =
             law(p).active(kernels_[i].gap, p.lambda)
          || (p.active && !release);
+
+        // At a converged state a pair switches on or off once per step: a
+        // contact at the threshold (on: it opens by a hair; off: it
+        // penetrates by a hair) would otherwise cycle between the two
+        // states, and so would sets of such contacts
+        if (release && active != p.active)
+        {
+            if (p.switched)
+            {
+                active = p.active;
+            }
+            p.switched = true;
+        }
         changed = changed || (active != p.active);
         p.active = active;
         if (!active && law(p).multipliers())
@@ -354,6 +367,7 @@ void Foam::beamContactModel::storeState()
             pairs_[i].normal = kernels_[i].d;
         }
         pairs_[i].lambdaOld = -1;
+        pairs_[i].switched = false;
     }
     stored_ = pairs_;
     relaxationStored_ = relaxation_;

@@ -231,7 +231,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
             contactPair
             {
                 line, a, b, s[i], u[i], normal[i], lambda[i],
-                -1, 0, active[i], true
+                -1, 0, active[i], true, false
             }
         );
     }

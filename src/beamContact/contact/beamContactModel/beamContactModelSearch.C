@@ -91,7 +91,7 @@ void Foam::beamContactModel::searchPoint
             contactPair
             {
                 false, bA, bB, s, u, k.d, 0, -1, 0,
-                pointLaw_->active(k.gap, 0), true
+                pointLaw_->active(k.gap, 0), true, false
             }
         );
     }
@@ -133,7 +133,7 @@ void Foam::beamContactModel::searchLine
                 contactPair
                 {
                     true, bA, bB, s, u, k.d, 0, -1, 0,
-                    lineLaw_->active(k.gap, 0), true
+                    lineLaw_->active(k.gap, 0), true, false
                 }
             );
         }
