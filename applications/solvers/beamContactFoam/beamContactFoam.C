@@ -49,7 +49,6 @@ Usage
 #include "sigFpe.H"
 #include "beamModel.H"
 #include "loadStepControl.H"
-#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -60,8 +59,6 @@ int main(int argc, char *argv[])
         "Quasi-static finite volume solver for Simo-Reissner beams"
     );
     argList::noParallel();
-
-    const clockTime wallClock;
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -83,7 +80,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
-    loadSteps.printTimes(wallClock);
+    loadSteps.printTimes();
 
     Info<< "End\n" << endl;
 

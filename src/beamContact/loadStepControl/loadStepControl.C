@@ -321,6 +321,7 @@ void Foam::loadStepControl::stop(const string& why)
         writeTime();
     }
 
+    printTimes();
     FatalErrorInFunction
         << why.c_str() << nl
         << (converged ? "Wrote" : "Nothing written: the start time holds")
@@ -347,7 +348,8 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     cutBacks_(0),
     log_(),
     outputTimer_(),
-    outputTime_(0)
+    outputTime_(0),
+    wallClock_()
 {
     readControls();
 }
@@ -461,7 +463,7 @@ void Foam::loadStepControl::write()
 }
 
 
-void Foam::loadStepControl::printTimes(const clockTime& wallClock) const
+void Foam::loadStepControl::printTimes() const
 {
     const label precision = Info().precision(3);
     Info<< "Wall-clock time: assembly " << newton_.assemblyTime() << " s";
@@ -471,7 +473,7 @@ void Foam::loadStepControl::printTimes(const clockTime& wallClock) const
     }
     Info<< ", linear solver " << newton_.solveTime()
         << " s, output " << outputTime_ << " s, total "
-        << wallClock.elapsedTime() << " s" << nl;
+        << wallClock_.elapsedTime() << " s" << nl;
     Info().precision(precision);
 }
 

@@ -135,6 +135,9 @@ class loadStepControl
         clockTime outputTimer_;
         scalar outputTime_;
 
+        //- Wall clock since construction (the start of the run)
+        const clockTime wallClock_;
+
 
     // Private Member Functions
 
@@ -191,8 +194,8 @@ public:
         void write();
 
         //- Print the wall-clock times of assembly, contact search, linear
-        //- solver, output and in total
-        void printTimes(const clockTime& wallClock) const;
+        //- solver, output and in total (also when the run stops)
+        void printTimes() const;
 };
 
 

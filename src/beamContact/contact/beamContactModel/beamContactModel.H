@@ -176,8 +176,9 @@ public:
         //- Were the closest points found in the last evaluation?
         bool valid;
 
-        //- Has a convergence check of this step switched the pair on or
-        //- off? (A second switch is refused: the active set cannot cycle)
+        //- Has a convergence check of this step (since the last nested
+        //- multiplier update) switched the pair on or off? (It is then
+        //- not released again: the active set cannot cycle)
         bool switched;
     };
 

@@ -109,15 +109,17 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             law(p).active(kernels_[i].gap, p.lambda)
          || (p.active && !release);
 
-        // At a converged state a pair switches on or off once per step: a
-        // contact at the threshold (on: it opens by a hair; off: it
-        // penetrates by a hair) would otherwise cycle between the two
-        // states, and so would sets of such contacts
+        // At a converged state a pair that has switched once in this step
+        // (or since the last nested multiplier update) is not released
+        // again: a contact at the threshold (on: it opens by a hair; off:
+        // it penetrates by a hair) would otherwise cycle between the two
+        // states, and so would sets of such contacts. A penetrating pair is
+        // always switched on
         if (release && active != p.active)
         {
-            if (p.switched)
+            if (p.switched && !active)
             {
-                active = p.active;
+                active = true;
             }
             p.switched = true;
         }
@@ -297,6 +299,12 @@ bool Foam::beamContactModel::updateMultipliersNested()
         p.gapOld = g;
         p.lambda =
             max(scalar(0), p.lambda - relaxation_[p.line]*L.penalty()*g);
+    }
+
+    // New multipliers, a new active set: each pair may switch once more
+    for (contactPair& p : pairs_)
+    {
+        p.switched = false;
     }
     ++updates_;
     return true;
