@@ -22,6 +22,7 @@ Description
 SourceFiles
     beamModel.C
     beamModelIO.C
+    beamModelChecks.C
 
 \*---------------------------------------------------------------------------*/
 

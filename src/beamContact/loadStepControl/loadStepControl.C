@@ -11,10 +11,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "loadStepControl.H"
-#include "dictionaryChecks.H"
-#include "postProcessingFile.H"
-#include "IOdictionary.H"
-#include "Switch.H"
 #include "StringStream.H"
 #include "mathematicalConstants.H"
 
@@ -43,21 +39,6 @@ Foam::string oneLine(Foam::string s)
         }
     }
     return s;
-}
-
-//- The IOobject of <time>/uniform/loadStep
-Foam::IOobject loadStepIO(const Foam::Time& runTime, const bool read)
-{
-    return Foam::IOobject
-    (
-        "loadStep",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        read ? Foam::IOobject::READ_IF_PRESENT : Foam::IOobject::NO_READ,
-        Foam::IOobject::NO_WRITE,
-        false
-    );
 }
 
 //- t0 + n interval, exact to the last digit when t0 and interval are short
@@ -90,108 +71,6 @@ Foam::scalar multiple
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::dictionary& Foam::loadStepControl::newtonDict
-(
-    const beamModel& model
-)
-{
-    // fvSolution: the newton dictionary and OpenFOAM's usual entries
-    const dictionary& fvSolution = model.mesh().solutionDict();
-    dictionaryChecks::checkKeywords
-    (
-        fvSolution,
-        {"newton", "solvers", "relaxationFactors"}
-    );
-    return dictionaryChecks::subDict(fvSolution, "newton");
-}
-
-
-void Foam::loadStepControl::readControls()
-{
-    const dictionary& controlDict = runTime_.controlDict();
-    const scalar t0 = runTime_.value();
-    const scalar span = runTime_.endTime().value() - t0;
-    const scalar dt = runTime_.deltaTValue();
-
-    adjust_ = controlDict.getOrDefault<Switch>("adjustTimeStep", false);
-
-    if (!adjust_)
-    {
-        // Pseudo-time is the load parameter: a fixed deltaT must step from
-        // the start time exactly onto endTime, or the full load is missed
-        const scalar steps = span/dt;
-        if
-        (
-            !(dt > 0)
-         || std::abs(steps - std::round(steps)) > 1e-6*(1 + steps)
-        )
-        {
-            FatalIOErrorInFunction(controlDict)
-                << "Entry 'deltaT' " << dt << " in dictionary "
-                << controlDict.name() << " must be positive and divide"
-                << " endTime - startTime = " << span << " (from time "
-                << runTime_.timeName() << ") into whole load steps, or"
-                << " set 'adjustTimeStep yes'" << nl
-                << exit(FatalIOError);
-        }
-        return;
-    }
-
-    if (!(dt > 0))
-    {
-        FatalIOErrorInFunction(controlDict)
-            << "Entry 'deltaT' in dictionary " << controlDict.name()
-            << " must be positive, found " << dt << nl
-            << exit(FatalIOError);
-    }
-    maxDeltaT_ = dictionaryChecks::getPositiveOrDefault
-    (
-        controlDict,
-        "maxDeltaT",
-        max(span, dt)
-    );
-
-    const dictionary& dict = newtonDict(model_);
-    minDeltaT_ = dictionaryChecks::getPositiveOrDefault
-    (
-        dict,
-        "minDeltaT",
-        1e-6*runTime_.endTime().value()
-    );
-    cutBackFactor_ = dict.getOrDefault<scalar>("cutBackFactor", 0.5);
-    growthFactor_ = dict.getOrDefault<scalar>("growthFactor", 1.5);
-    easyIterations_ = dict.getOrDefault<label>("easyIterations", 6);
-    maxRotationStep_ = dictionaryChecks::getPositiveOrDefault
-    (
-        dict,
-        "maxRotationStep",
-        0.25*constant::mathematical::pi
-    );
-    if
-    (
-        !(cutBackFactor_ > 0 && cutBackFactor_ < 1)
-     || !(growthFactor_ >= 1 && growthFactor_ < GREAT)
-     || easyIterations_ <= 0
-     || !(maxRotationStep_ < constant::mathematical::pi)
-    )
-    {
-        FatalIOErrorInFunction(dict)
-            << "In dictionary " << dict.name() << ": 'cutBackFactor' "
-            << cutBackFactor_ << " must lie in (0, 1), 'growthFactor' "
-            << growthFactor_ << " must be >= 1 and 'easyIterations' "
-            << easyIterations_ << " positive, 'maxRotationStep' "
-            << maxRotationStep_ << " below pi" << nl
-            << exit(FatalIOError);
-    }
-
-    // The first step: deltaT, or the next step of the run restarted from
-    nextDeltaT_ = dt;
-    IOdictionary loadStep(loadStepIO(runTime_, true));
-    loadStep.readIfPresent("deltaT", nextDeltaT_);
-    nextDeltaT_ = min(nextDeltaT_, maxDeltaT_);
-}
-
 
 Foam::scalar Foam::loadStepControl::stepSize(scalar& target) const
 {
@@ -239,26 +118,6 @@ Foam::scalar Foam::loadStepControl::stepSize(scalar& target) const
 }
 
 
-void Foam::loadStepControl::writeTime() const
-{
-    bool ok = runTime_.writeNow();
-    model_.write();
-    if (adjust_)
-    {
-        IOdictionary loadStep(loadStepIO(runTime_, false));
-        loadStep.add("deltaT", nextDeltaT_);
-        ok = loadStep.regIOobject::write() && ok;
-    }
-    if (!ok)
-    {
-        FatalErrorInFunction
-            << "Cannot write time " << runTime_.timeName() << " to "
-            << runTime_.timePath() << " (is the directory writable?)" << nl
-            << exit(FatalError);
-    }
-}
-
-
 Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
 {
     // An end rotation is known only modulo 2 pi from its rotation tensor:
@@ -294,39 +153,6 @@ Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
         return string();
     }
     return newton_.failure(runTime_.timeName());
-}
-
-
-Foam::OFstream& Foam::loadStepControl::log()
-{
-    if (!log_.valid())
-    {
-        log_ = postProcessingFile
-        (
-            runTime_,
-            "newton.dat",
-            "# time iterations residual correction deltaT cutBacks"
-        );
-    }
-    return log_();
-}
-
-
-void Foam::loadStepControl::stop(const string& why)
-{
-    const bool converged = runTime_.timeIndex() > runTime_.startTimeIndex();
-    if (converged)
-    {
-        model_.updateFields();
-        writeTime();
-    }
-
-    printTimes();
-    FatalErrorInFunction
-        << why.c_str() << nl
-        << (converged ? "Wrote" : "Nothing written: the start time holds")
-        << " the last converged state, time " << runTime_.timeName() << nl
-        << exit(FatalError);
 }
 
 
@@ -437,44 +263,6 @@ bool Foam::loadStepControl::loop()
         nextDeltaT_ = min(growthFactor_*nextDeltaT_, maxDeltaT_);
     }
     return true;
-}
-
-
-void Foam::loadStepControl::write()
-{
-    outputTimer_.timeIncrement();
-    model_.writeStep();
-
-    // Fields for writing, and for function objects at every step; the
-    // last step is always written
-    const bool last =
-        runTime_.value()
-      > runTime_.endTime().value() - 0.5*runTime_.deltaTValue();
-    const bool write = runTime_.writeTime() || last;
-    if (write || runTime_.functionObjects().size())
-    {
-        model_.updateFields();
-    }
-    if (write)
-    {
-        writeTime();
-    }
-    outputTime_ += outputTimer_.timeIncrement();
-}
-
-
-void Foam::loadStepControl::printTimes() const
-{
-    const label precision = Info().precision(3);
-    Info<< "Wall-clock time: assembly " << newton_.assemblyTime() << " s";
-    if (model_.contact().valid())
-    {
-        Info<< " (contact search " << model_.contactSearchTime() << " s)";
-    }
-    Info<< ", linear solver " << newton_.solveTime()
-        << " s, output " << outputTime_ << " s, total "
-        << wallClock_.elapsedTime() << " s" << nl;
-    Info().precision(precision);
 }
 
 

@@ -82,6 +82,7 @@ Usage
 
 SourceFiles
     loadStepControl.C
+    loadStepControlIO.C
 
 \*---------------------------------------------------------------------------*/
 
