@@ -135,6 +135,7 @@ SourceFiles
 #include "OFstream.H"
 #include "Time.H"
 #include "clockTime.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -181,6 +182,12 @@ public:
         //- not released again: the active set cannot cycle)
         bool switched;
     };
+
+
+    //- Slave cells of tracked line contacts: (slave beam, master beam,
+    //- slave cell)
+    typedef HashSet<FixedList<label, 3>, Hash<FixedList<label, 3>>>
+        cellSet;
 
 
 private:
@@ -287,7 +294,11 @@ private:
         bool sameContact(const contactPair& p, const contactPair& q) const;
 
         //- New pairs of the broad and narrow phase
-        void search(DynamicList<contactPair>& found) const;
+        void search
+        (
+            DynamicList<contactPair>& found,
+            const cellSet& trackedLine
+        ) const;
 
         //- Record a new contact found deeper than the smaller radius
         void checkNew(const contactPair& p, const pointContact& k);
@@ -306,13 +317,15 @@ private:
         ) const;
 
         //- New line contacts of the slave cells at the nodes of segment kA
-        //- of beam bA with master bB (from its segment kB)
+        //- of beam bA with master bB (from its segment kB); slave cells
+        //- in trackedLine are tracked already
         void searchLine
         (
             const label bA,
             const label kA,
             const label bB,
             const label kB,
+            const cellSet& trackedLine,
             DynamicList<contactPair>& found
         ) const;
 

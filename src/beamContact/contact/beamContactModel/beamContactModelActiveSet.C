@@ -133,10 +133,25 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         keep(p);
     }
 
-    // New pairs
+    // New pairs (not at the slave cells of tracked line contacts)
     const label nKept = kept.size();
+    cellSet trackedLine;
+    for (const contactPair& p : kept)
+    {
+        if (p.line)
+        {
+            trackedLine.insert
+            (
+                FixedList<label, 3>
+                ({
+                    p.beamA, p.beamB,
+                    label(p.s/curves_[p.beamA].cellLength())
+                })
+            );
+        }
+    }
     DynamicList<contactPair> found;
-    search(found);
+    search(found, trackedLine);
     for (const contactPair& p : found)
     {
         if (!known(p) && !otherKindNear(p))

@@ -104,15 +104,21 @@ void Foam::beamContactModel::searchLine
     const label kA,
     const label bB,
     const label kB,
+    const cellSet& trackedLine,
     DynamicList<contactPair>& found
 ) const
 {
     const hermiteCentreline& A = curves_[bA];
     const hermiteCentreline& B = curves_[bB];
 
-    // Cells whose centres are the nodes kA, kA + 1 of the segment
+    // Cells whose centres are the nodes kA, kA + 1 of the segment, unless
+    // tracked (a new pair there would be the same contact)
     for (label c = max(kA - 1, 0); c <= min(kA, A.nSegments() - 2); ++c)
     {
+        if (trackedLine.found(FixedList<label, 3>({bA, bB, c})))
+        {
+            continue;
+        }
         scalar s = (c + 0.5)*A.cellLength();
         scalar u = B.segmentMidpoint(kB);
         bool endA, endB;
@@ -141,7 +147,11 @@ void Foam::beamContactModel::searchLine
 }
 
 
-void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
+void Foam::beamContactModel::search
+(
+    DynamicList<contactPair>& found,
+    const cellSet& trackedLine
+) const
 {
     timer_.timeIncrement();
     // Broad phase: boxes of all segments of beams that may touch another
@@ -213,7 +223,7 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
                     searchLine
                     (
                         beamOf[a], segmentOf[a], beamOf[b], segmentOf[b],
-                        found
+                        trackedLine, found
                     );
                 }
             }
