@@ -26,7 +26,7 @@ Foam::beamSystem::beamSystem(const label nCells)
     Rm_(nCells, Zero),
     positions_(),
     blocks_(),
-    index_(4*nCells),
+    rowBlocks_(nCells),
     used_(),
     patternVersion_(++versions_)
 {}
@@ -69,10 +69,16 @@ void Foam::beamSystem::compact()
     positions_.setSize(n);
     blocks_.setSize(n);
     used_.setSize(n);
-    index_.clear();
+    for (DynamicList<labelPair>& row : rowBlocks_)
+    {
+        row.clear();
+    }
     forAll(positions_, i)
     {
-        index_.insert(positions_[i], i);
+        rowBlocks_[positions_[i].first()].append
+        (
+            labelPair(positions_[i].second(), i)
+        );
     }
     patternVersion_ = ++versions_;
 }
@@ -84,16 +90,18 @@ Foam::beamSystem::block& Foam::beamSystem::operator()
     const label col
 )
 {
-    const labelPair key(row, col);
-    auto iter = index_.cfind(key);
-    if (iter.found())
+    DynamicList<labelPair>& blocksOfRow = rowBlocks_[row];
+    for (const labelPair& cb : blocksOfRow)
     {
-        used_[*iter] = true;
-        return blocks_[*iter];
+        if (cb.first() == col)
+        {
+            used_[cb.second()] = true;
+            return blocks_[cb.second()];
+        }
     }
 
-    index_.insert(key, blocks_.size());
-    positions_.append(key);
+    blocksOfRow.append(labelPair(col, blocks_.size()));
+    positions_.append(labelPair(row, col));
     blocks_.append(block{Zero, Zero, Zero, Zero});
     used_.append(true);
     patternVersion_ = ++versions_;

@@ -37,7 +37,6 @@ SourceFiles
 #include "tensor.H"
 #include "FixedList.H"
 #include "DynamicList.H"
-#include "HashTable.H"
 #include "labelPair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -76,8 +75,9 @@ private:
         DynamicList<labelPair> positions_;
         DynamicList<block> blocks_;
 
-        //- Position to block index
-        HashTable<label, labelPair, labelPair::Hash<>> index_;
+        //- Per row cell the (column cell, block index) of its blocks: a
+        //- row has a few (its neighbours and contacts), searched linearly
+        List<DynamicList<labelPair>> rowBlocks_;
 
         //- Was the block touched since the last reset?
         DynamicList<bool> used_;

@@ -44,6 +44,7 @@ SourceFiles
 
 #include "beamLinearSolver.H"
 #include "scalarList.H"
+#include "DynamicList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -79,8 +80,9 @@ class blockLU
         //- Slot of each block of the beamSystem
         labelList slotOfBlock_;
 
-        //- Factor values, 36 per slot (row-major 6x6)
-        scalarList values_;
+        //- Factor values, 36 per slot (row-major 6x6); a DynamicList, so
+        //- that a re-analysis (contact blocks that moved) keeps its memory
+        DynamicList<scalar> values_;
 
         //- Inverses of the pivot blocks, 36 per row
         scalarList pivotInverse_;
