@@ -177,9 +177,9 @@ public:
         //- Were the closest points found in the last evaluation?
         bool valid;
 
-        //- Has a convergence check of this step (since the last nested
-        //- multiplier update) switched the pair on or off? (It is then
-        //- not released again: the active set cannot cycle)
+        //- Has a convergence check of this step switched the (penalty)
+        //- pair on or off? (It is then not released again: the active set
+        //- cannot cycle)
         bool switched;
     };
 

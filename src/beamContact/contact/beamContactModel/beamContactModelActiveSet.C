@@ -109,13 +109,14 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             law(p).active(kernels_[i].gap, p.lambda)
          || (p.active && !release);
 
-        // At a converged state a pair that has switched once in this step
-        // (or since the last nested multiplier update) is not released
-        // again: a contact at the threshold (on: it opens by a hair; off:
-        // it penetrates by a hair) would otherwise cycle between the two
-        // states, and so would sets of such contacts. A penetrating pair is
-        // always switched on
-        if (release && active != p.active)
+        // At a converged state a penalty pair that has switched once in
+        // this step is not released again: a contact at the threshold (on:
+        // it opens by a hair; off: it penetrates by a hair) would otherwise
+        // cycle between the two states, and so would sets of such
+        // contacts. A penetrating pair is always switched on. (With
+        // multipliers the nested updates move the threshold: the set
+        // follows them, up to maxUpdates.)
+        if (release && active != p.active && !law(p).multipliers())
         {
             if (p.switched && !active)
             {
@@ -316,11 +317,6 @@ bool Foam::beamContactModel::updateMultipliersNested()
             max(scalar(0), p.lambda - relaxation_[p.line]*L.penalty()*g);
     }
 
-    // New multipliers, a new active set: each pair may switch once more
-    for (contactPair& p : pairs_)
-    {
-        p.switched = false;
-    }
     ++updates_;
     return true;
 }
