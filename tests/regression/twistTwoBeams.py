@@ -15,15 +15,14 @@ two-half-pass, against Meier et al.'s FE line force
 - augmented Lagrangian (nested, gapTolerance 5e-6 m): largest |g| of an
   active contact below 1e-5 m at every step;
 - a restart of the augmented Lagrangian run at t = 0.5 reproduces the
-  straight run at t = 1 to within what the method defines: W within
-  2 x gapTolerance. (Not to 1e-8: the restart rebuilds the rotations from
-  Theta, Lambda = exp(Theta) Lambda0, which differs from the straight run's
-  multiplicatively updated Lambda in the last bits, even with 17 digits
-  written; the nested update stops at the first update with every |g| below
-  gapTolerance, and with dozens of updates per step that stop moves by one
-  or two updates in some steps (57 against 59 at t = 0.8 when measured),
-  which changes the state by a fraction of gapTolerance. The point-contact
-  restart in contactALM.py, with two updates per step, agrees to 1e-16.)
+  straight run at t = 1: W within 1e-8 m, the line force within 1e-8 of
+  its peak, the same multiplier updates in every step. (The nested update
+  stops at the first update with every |g| below gapTolerance, dozens of
+  updates per step: a difference in the last bits moves that stop and the
+  state by a fraction of gapTolerance. So the restart continues from the
+  state to the last bit, uniform/beamState, and the times of both runs are
+  the same decimals, 0.55 and not 0.54999999999999993; before, it agreed
+  only to 6.6e-6 m.)
 8 pi, 100 CVs (the paper's finest mesh is 200), 400 steps, quadratic
 penalty 3e4 N/m^2, initial surface gap 0.5 mm:
 - the penalty run reaches t = 4 with the largest penetration 25-45 % of R
@@ -141,12 +140,12 @@ fa, fb = line_force(alm, t)[1], line_force(restart, t)[1]
 dF = max(abs(x - y) for x, y in zip(fa, fb))/max(fa)
 ua = bc.table(alm, "contactSummary.dat")["updates"]
 ub = bc.table(restart, "contactSummary.dat", "0.5")["updates"]
-check(dW < 2*5e-6, "2 pi, augmented Lagrangian restarted at t = 0.5: W at"
-      " t = %s within %.2e m (limit 2 x gapTolerance = 1e-5 m), line force"
-      " within %.2e of its peak; multiplier updates per step after 0.5:"
-      " straight %s, restarted %s" % (t, dW, dF,
-                                      [int(x) for x in ua[10:]],
-                                      [int(x) for x in ub]))
+check(dW < 1e-8 and dF < 1e-8 and list(ua[10:]) == list(ub),
+      "2 pi, augmented Lagrangian restarted at t = 0.5: W at t = %s within"
+      " %.2e m (limit 1e-8 m), line force within %.2e of its peak (limit"
+      " 1e-8); multiplier updates per step after 0.5: straight %s,"
+      " restarted %s" % (t, dW, dF, [int(x) for x in ua[10:]],
+                          [int(x) for x in ub]))
 
 # 8 pi, penalty, 100 CVs
 case = bc.prepare("lineContact/twistTwoBeams8pi", "twist8pi")

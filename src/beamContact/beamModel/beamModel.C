@@ -209,6 +209,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         thetaEndStored_[bi][1] = Theta_.boundaryField()[e][0];
     }
 
+    readExactState();
+
     // A beam that cannot be held through contact must be held by its ends
     forAll(beams_, bi)
     {
@@ -227,8 +229,13 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     }
     if (contact_.valid())
     {
-        contact_->readState(mesh.time());
-        contact_->updateActiveSet(true);
+        // A restart continues with the tracked pairs as written (a search
+        // now would track pairs that the straight run finds only in the
+        // next step, from other starting points)
+        if (!contact_->readState(mesh.time()))
+        {
+            contact_->updateActiveSet(true);
+        }
     }
     storeState();
 }

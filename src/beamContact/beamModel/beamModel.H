@@ -105,6 +105,14 @@ class beamModel
         //- state (reference, or written at the restart time)
         void checkPoints() const;
 
+        //- The IOobject of <time>/uniform/beamState (w and Lambda of every
+        //- cell to the last bit)
+        IOobject stateIO(const bool read) const;
+
+        //- A restart: the state of uniform/beamState where it is that of
+        //- the fields W and Theta as read
+        void readExactState();
+
         //- Patch index of an end patch of a beam
         label endPatch(const beam& b, const label e) const;
 
@@ -202,7 +210,8 @@ public:
         void writeStep();
 
         //- Write what the registered fields do not hold: the deformed
-        //- points (<time>/polyMesh/points) and the contact state
+        //- points (<time>/polyMesh/points), the exact state
+        //- (uniform/beamState) and the contact state
         void write() const;
 };
 

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "beamModel.H"
+#include "IOdictionary.H"
 #include "postProcessingFile.H"
 #include "pointIOField.H"
 #include "StringStream.H"
@@ -142,6 +143,65 @@ void Foam::beamModel::writeStep()
 }
 
 
+Foam::IOobject Foam::beamModel::stateIO(const bool read) const
+{
+    return IOobject
+    (
+        "beamState",
+        mesh_.time().timeName(),
+        "uniform",
+        mesh_.time(),
+        read ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+void Foam::beamModel::readExactState()
+{
+    IOobject io(stateIO(true));
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return;
+    }
+    const IOdictionary state(io);
+    for (beam& b : beams_)
+    {
+        const dictionary* dictPtr = state.findDict(b.name());
+        if (!dictPtr)
+        {
+            continue;
+        }
+        const vectorField w(dictPtr->get<vectorField>("w"));
+        const tensorField Lambda(dictPtr->get<tensorField>("Lambda"));
+
+        // Used where it is the state of the fields to their written
+        // digits (at least 6); fields edited since are the user's state
+        bool same = w.size() == b.nCells() && Lambda.size() == b.nCells();
+        const scalar tol = 1e-5*(b.length() + max(mag(b.w())));
+        for (label i = 0; same && i < b.nCells(); ++i)
+        {
+            same =
+                mag(w[i] - b.w()[i]) <= tol
+             && mag(Lambda[i] - b.Lambda()[i]) <= 1e-5;
+        }
+        if (same)
+        {
+            b.wRef() = w;
+            b.LambdaRef() = Lambda;
+        }
+        else
+        {
+            Info<< "beam " << b.name() << ": "
+                << mesh_.time().relativePath(io.objectPath())
+                << " does not match W and Theta: starting from the fields"
+                << endl;
+        }
+    }
+}
+
+
 void Foam::beamModel::write() const
 {
     pointIOField points
@@ -159,6 +219,21 @@ void Foam::beamModel::write() const
         beams_.points()
     );
     points.write();
+
+    // The state to the last bit, whatever the writePrecision: a restart
+    // from W and Theta alone rebuilds Lambda = exp(Theta) Lambda0, which
+    // differs from the multiplicatively updated rotations in the last bits
+    const unsigned precision = IOstream::defaultPrecision(17);
+    IOdictionary state(stateIO(false));
+    for (const beam& b : beams_)
+    {
+        dictionary d;
+        d.add("w", b.w());
+        d.add("Lambda", b.Lambda());
+        state.add(b.name(), d);
+    }
+    state.regIOobject::write();
+    IOstream::defaultPrecision(precision);
 
     if (contact_.valid())
     {

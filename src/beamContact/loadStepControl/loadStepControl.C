@@ -202,11 +202,18 @@ bool Foam::loadStepControl::loop()
             runTime_.setDeltaT(stepSize(target), false);
         }
         ++runTime_;
-        if (target > -GREAT)
+
+        // Exactly on the write time or endTime, and on the decimal sum of
+        // the steps (0.5 + 0.05 is 0.55, not 0.54999999999999993 as
+        // after ten steps of 0.05): the times of a restart are then those
+        // of the straight run to the last bit
+        const scalar t =
+            target > -GREAT
+          ? target
+          : multiple(converged.value(), runTime_.deltaTValue(), 1);
+        if (t != runTime_.value())
         {
-            // Exactly on the write time or endTime, whatever the round-off
-            // of the sum of the steps
-            runTime_.setTime(target, runTime_.timeIndex());
+            runTime_.setTime(t, runTime_.timeIndex());
         }
         Info<< "Time = " << runTime_.timeName() << nl;
 

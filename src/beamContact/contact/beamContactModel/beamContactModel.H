@@ -422,8 +422,8 @@ public:
             return searchTime_;
         }
 
-        //- Read the tracked pairs of a restart, if written
-        void readState(const Time& runTime);
+        //- Read the tracked pairs of a restart, if written; true if read
+        bool readState(const Time& runTime);
 };
 
 

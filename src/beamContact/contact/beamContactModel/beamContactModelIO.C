@@ -166,7 +166,7 @@ void Foam::beamContactModel::writeLineForces(const Time& runTime) const
 }
 
 
-void Foam::beamContactModel::readState(const Time& runTime)
+bool Foam::beamContactModel::readState(const Time& runTime)
 {
     IOobject io
     (
@@ -180,7 +180,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
     );
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
-        return;
+        return false;
     }
     const IOdictionary state(io);
     const wordList beamA(state.get<wordList>("beamA"));
@@ -237,6 +237,7 @@ void Foam::beamContactModel::readState(const Time& runTime)
     }
     evaluate();
     stored_ = pairs_;
+    return true;
 }
 
 
