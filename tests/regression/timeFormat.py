@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """All of OpenFOAM's time formats (system/controlDict timeFormat general,
-fixed, scientific), also on restart. The roll-up tutorial (40 steps,
+fixed, scientific) and writeFormat binary, also on restart. The roll-up tutorial (40 steps,
 written every 4) runs with each format to t = 1, then again from its
 written time 0.5 (startFrom latestTime after the later times are
 removed). Every run must end at t = 1 with the same end displacement as
@@ -17,15 +17,19 @@ import beamcase as bc
 
 check = bc.Check("timeFormat")
 names = {"general": ("0", "0.5", "1"), "fixed": ("0.000", "0.500", "1.000"),
-         "scientific": ("0.000e+00", "5.000e-01", "1.000e+00")}
+         "scientific": ("0.000e+00", "5.000e-01", "1.000e+00"),
+         "binary": ("0", "0.5", "1")}
 KEYS = ("cantilever_end_Wx", "cantilever_end_Wy", "cantilever_end_Wz")
 straight = None
 
 for fmt, (start, middle, end) in names.items():
-    case = bc.prepare("beams/rollUp", "timeFormat_" + fmt,
-                      [("system/controlDict", "timeFormat", fmt),
-                       ("system/controlDict", "timePrecision", "3"
-                        if fmt != "general" else "6")])
+    if fmt == "binary":
+        entries = [("system/controlDict", "writeFormat", "binary")]
+    else:
+        entries = [("system/controlDict", "timeFormat", fmt),
+                   ("system/controlDict", "timePrecision", "3"
+                    if fmt != "general" else "6")]
+    case = bc.prepare("beams/rollUp", "timeFormat_" + fmt, entries)
     bc.run(case)
     e = bc.ends(case, start)
     tip = [e[k][-1] for k in KEYS]
@@ -45,8 +49,9 @@ for fmt, (start, middle, end) in names.items():
     d2 = max(abs(a - b) for a, b in zip(restarted, straight))
     check(named and e["time"][-1] == 1 and r["time"][-1] == 1
           and d1 < 1e-9 and d2 < 1e-9,
-          "timeFormat %s: directories %s and %s written: %s; end"
+          "%s: directories %s and %s written: %s; end"
           " displacement vs the general straight run: %.1e m, restarted from"
-          " %s: %.1e m (limit 1e-9)" % (fmt, middle, end, named, d1, middle,
-                                        d2))
+          " %s: %.1e m (limit 1e-9)" % (
+              "writeFormat binary" if fmt == "binary" else "timeFormat " + fmt,
+              middle, end, named, d1, middle, d2))
 check.done()

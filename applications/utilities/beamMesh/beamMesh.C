@@ -71,7 +71,7 @@ int main(int argc, char *argv[])
             IOobject::NO_WRITE
         )
     );
-    dictionaryChecks::checkDuplicates(properties.objectPath());
+    dictionaryChecks::checkDuplicates(properties, IOdictionary::typeName);
     const beamCollection beams(properties);
     const label nSides = beams.nSides();
 

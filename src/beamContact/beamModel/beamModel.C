@@ -37,10 +37,7 @@ Foam::volVectorField Foam::beamModel::readField
         IOobject::AUTO_WRITE
     );
     beamEndFvPatchVectorField::checkFieldFile(io, mesh);
-    dictionaryChecks::checkDuplicates
-    (
-        io.localFilePath(volVectorField::typeName)
-    );
+    dictionaryChecks::checkDuplicates(io, volVectorField::typeName);
     volVectorField field(io, mesh);
 
     // W is a displacement (m), Theta a rotation vector (rad, dimensionless)
@@ -144,7 +141,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     contactGap_(),
     endsFile_()
 {
-    dictionaryChecks::checkDuplicates(properties_.objectPath());
+    dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     checkMesh();
     const bool referencePoints =
         mesh.pointsInstance() == mesh.time().constant();

@@ -232,7 +232,15 @@ void Foam::beamModel::write() const
         d.add("Lambda", b.Lambda());
         state.add(b.name(), d);
     }
-    state.regIOobject::write();
+    // ASCII whatever the writeFormat: a binary list in a dictionary entry
+    // cannot be read back
+    state.writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
     IOstream::defaultPrecision(precision);
 
     if (contact_.valid())

@@ -221,11 +221,19 @@ Foam::dictionaryChecks::newFunction1
 }
 
 
-void Foam::dictionaryChecks::checkDuplicates(const fileName& path)
+void Foam::dictionaryChecks::checkDuplicates
+(
+    const IOobject& io,
+    const word& typeName
+)
 {
-    // Read into an existing dictionary: constructing one from the stream
-    // resets the input mode
+    // Found as OpenFOAM finds it (any timeFormat); the FoamFile header sets
+    // the stream format (ascii or binary). Read into an existing
+    // dictionary: constructing one from the stream resets the input mode
+    const fileName path(io.localFilePath(typeName));
     IFstream is(path);
+    IOobject header(io);
+    header.readHeader(is);
     dictionary dict;
     dict.name() = path;
     const entry::inputMode mode = entry::globalInputMode;

@@ -27,7 +27,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "Function1.H"
-#include "fileName.H"
+#include "IOobject.H"
 #include "wordList.H"
 #include "vector.H"
 
@@ -96,9 +96,9 @@ autoPtr<Function1<vector>> newFunction1
 );
 
 //- FatalIOError for a keyword given twice in one dictionary of the file
-//- (OpenFOAM would merge or overwrite the two silently: a beam or a patch
-//- given twice would be one)
-void checkDuplicates(const fileName& path);
+//- of io, an object of type typeName (OpenFOAM would merge or overwrite
+//- the two silently: a beam or a patch given twice would be one)
+void checkDuplicates(const IOobject& io, const word& typeName);
 
 } // End namespace dictionaryChecks
 } // End namespace Foam

@@ -154,7 +154,15 @@ void Foam::loadStepControl::writeTime() const
     {
         IOdictionary loadStep(loadStepIO(runTime_, false));
         loadStep.add("deltaT", nextDeltaT_);
-        ok = loadStep.regIOobject::write() && ok;
+        ok =
+            loadStep.writeObject
+            (
+                IOstream::ASCII,
+                IOstream::currentVersion,
+                IOstream::UNCOMPRESSED,
+                true
+            )
+         && ok;
     }
     if (!ok)
     {

@@ -124,7 +124,15 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("lambda", lambda);
     state.add("relaxation", relaxation_);
     state.add("active", active);
-    state.regIOobject::write();
+    // ASCII whatever the writeFormat: a binary list in a dictionary entry
+    // cannot be read back
+    state.writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
     IOstream::defaultPrecision(precision);
 }
 
