@@ -129,46 +129,45 @@ def read_points(path):
     return vectors(text[text.index("// * *"):].split("\n", 1)[1])
 
 
-def table(case, name, start="0"):
-    """Columns of postProcessing/<start>/<name>: dict name -> list of
-    floats."""
+def per_step(case, name, start="0"):
+    """Header names and rows (lists of words) of the per-step file
+    postProcessing/<start>/<name>. The header is the last comment line
+    before the rows; later ones (the cut-backs of newton.dat) are notes."""
     path = os.path.join(case, "postProcessing", start, name)
     header, rows = None, []
     with open(path) as f:
         for line in f:
             if line.startswith("#"):
-                # The header is the last comment line before the rows;
-                # later ones (the cut-backs of newton.dat) are notes
                 if not rows:
                     header = line[1:].split()
             elif line.strip():
-                rows.append([float(x) for x in line.split()])
-    return {h: [r[i] for r in rows] for i, h in enumerate(header)}
+                rows.append(line.split())
+    return header, rows
+
+
+def table(case, name, start="0"):
+    """Columns of postProcessing/<start>/<name>: dict name -> list of
+    floats."""
+    header, rows = per_step(case, name, start)
+    return {h: [float(r[i]) for r in rows] for i, h in enumerate(header)}
 
 
 def contacts(case, start="0"):
     """Rows of postProcessing/<start>/contacts.dat as dicts (time, type,
     beamA, cellA, xiA, beamB, cellB, xiB, gap, force, fx, fy, fz)."""
-    path = os.path.join(case, "postProcessing", start, "contacts.dat")
-    header, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                # The header is the last comment line before the rows;
-                # later ones (the cut-backs of newton.dat) are notes
-                if not rows:
-                    header = line[1:].split()
-            elif line.strip():
-                row = {}
-                for h, x in zip(header, line.split()):
-                    if h in ("type", "beamA", "beamB"):
-                        row[h] = x
-                    elif h in ("cellA", "cellB"):
-                        row[h] = int(x)
-                    else:
-                        row[h] = float(x)
-                rows.append(row)
-    return rows
+    header, rows = per_step(case, "contacts.dat", start)
+    out = []
+    for r in rows:
+        row = {}
+        for h, x in zip(header, r):
+            if h in ("type", "beamA", "beamB"):
+                row[h] = x
+            elif h in ("cellA", "cellB"):
+                row[h] = int(x)
+            else:
+                row[h] = float(x)
+        out.append(row)
+    return out
 
 
 def ends(case, start="0"):

@@ -37,7 +37,6 @@ Foam::volVectorField Foam::beamModel::readField
         IOobject::AUTO_WRITE
     );
     beamEndFvPatchVectorField::checkFieldFile(io, mesh);
-    dictionaryChecks::checkDuplicates(io, volVectorField::typeName);
     volVectorField field(io, mesh);
 
     // W is a displacement (m), Theta a rotation vector (rad, dimensionless)

@@ -105,12 +105,9 @@ class beamModel
         //- state (reference, or written at the restart time)
         void checkPoints() const;
 
-        //- The IOobject of <time>/uniform/beamState (w and Lambda of every
-        //- cell to the last bit)
-        IOobject stateIO(const bool read) const;
-
-        //- A restart: the state of uniform/beamState where it is that of
-        //- the fields W and Theta as read
+        //- A restart: the state of uniform/beamState (w and Lambda of
+        //- every cell to the last bit) where it is that of the fields W and
+        //- Theta as read
         void readExactState();
 
         //- Patch index of an end patch of a beam

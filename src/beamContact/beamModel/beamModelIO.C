@@ -11,7 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "beamModel.H"
-#include "IOdictionary.H"
+#include "uniformState.H"
 #include "postProcessingFile.H"
 #include "pointIOField.H"
 #include "StringStream.H"
@@ -143,24 +143,9 @@ void Foam::beamModel::writeStep()
 }
 
 
-Foam::IOobject Foam::beamModel::stateIO(const bool read) const
-{
-    return IOobject
-    (
-        "beamState",
-        mesh_.time().timeName(),
-        "uniform",
-        mesh_.time(),
-        read ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-}
-
-
 void Foam::beamModel::readExactState()
 {
-    IOobject io(stateIO(true));
+    IOobject io(uniformState::io(mesh_.time(), "beamState", true));
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
         return;
@@ -223,25 +208,18 @@ void Foam::beamModel::write() const
     // The state to the last bit, whatever the writePrecision: a restart
     // from W and Theta alone rebuilds Lambda = exp(Theta) Lambda0, which
     // differs from the multiplicatively updated rotations in the last bits
-    const unsigned precision = IOstream::defaultPrecision(17);
-    IOdictionary state(stateIO(false));
-    for (const beam& b : beams_)
     {
-        dictionary d;
-        d.add("w", b.w());
-        d.add("Lambda", b.Lambda());
-        state.add(b.name(), d);
+        const uniformState::fullPrecision digits;
+        IOdictionary state(uniformState::io(mesh_.time(), "beamState", false));
+        for (const beam& b : beams_)
+        {
+            dictionary d;
+            d.add("w", b.w());
+            d.add("Lambda", b.Lambda());
+            state.add(b.name(), d);
+        }
+        uniformState::write(state);
     }
-    // ASCII whatever the writeFormat: a binary list in a dictionary entry
-    // cannot be read back
-    state.writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
 
     if (contact_.valid())
     {

@@ -221,6 +221,18 @@ Foam::dictionaryChecks::newFunction1
 }
 
 
+void Foam::dictionaryChecks::readStrict(Istream& is, dictionary& dict)
+{
+    // Into an existing dictionary: constructing one from the stream resets
+    // the input mode
+    dict.name() = is.name();
+    const entry::inputMode mode = entry::globalInputMode;
+    entry::globalInputMode = entry::inputMode::ERROR;
+    dict.read(is);
+    entry::globalInputMode = mode;
+}
+
+
 void Foam::dictionaryChecks::checkDuplicates
 (
     const IOobject& io,
@@ -228,18 +240,12 @@ void Foam::dictionaryChecks::checkDuplicates
 )
 {
     // Found as OpenFOAM finds it (any timeFormat); the FoamFile header sets
-    // the stream format (ascii or binary). Read into an existing
-    // dictionary: constructing one from the stream resets the input mode
-    const fileName path(io.localFilePath(typeName));
-    IFstream is(path);
+    // the stream format (ascii or binary)
+    IFstream is(io.localFilePath(typeName));
     IOobject header(io);
     header.readHeader(is);
     dictionary dict;
-    dict.name() = path;
-    const entry::inputMode mode = entry::globalInputMode;
-    entry::globalInputMode = entry::inputMode::ERROR;
-    dict.read(is);
-    entry::globalInputMode = mode;
+    readStrict(is, dict);
 }
 
 

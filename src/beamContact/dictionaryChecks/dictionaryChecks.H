@@ -95,6 +95,10 @@ autoPtr<Function1<vector>> newFunction1
     const word& key
 );
 
+//- Read the rest of is into dict; a keyword given twice in one dictionary
+//- is a FatalIOError (OpenFOAM would merge or overwrite the two silently)
+void readStrict(Istream& is, dictionary& dict);
+
 //- FatalIOError for a keyword given twice in one dictionary of the file
 //- of io, an object of type typeName (OpenFOAM would merge or overwrite
 //- the two silently: a beam or a patch given twice would be one)

@@ -74,21 +74,15 @@ Foam::scalar multiple
 
 Foam::scalar Foam::loadStepControl::stepSize(scalar& target) const
 {
-    const dictionary& controlDict = runTime_.controlDict();
     const scalar t = runTime_.value();
     target = runTime_.endTime().value();
 
-    const word writeControl
-    (
-        controlDict.getOrDefault<word>("writeControl", "timeStep")
-    );
-    if (writeControl == "adjustableRunTime" || writeControl == "adjustable")
+    if (writeInterval_ > 0)
     {
         // The write times of Time: startTime + k writeInterval
         const scalar t0 = runTime_.startTime().value();
-        const scalar interval = controlDict.get<scalar>("writeInterval");
-        const scalar k = std::floor((t - t0)/interval + 1e-6);
-        target = min(target, multiple(t0, interval, k + 1));
+        const scalar k = std::floor((t - t0)/writeInterval_ + 1e-6);
+        target = min(target, multiple(t0, writeInterval_, k + 1));
     }
 
     // Shorter where a prescribed end rotation would turn by more than
@@ -170,6 +164,7 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     growthFactor_(1),
     easyIterations_(0),
     maxRotationStep_(0),
+    writeInterval_(-1),
     nextDeltaT_(runTime.deltaTValue()),
     cutBacks_(0),
     log_(),

@@ -123,6 +123,10 @@ class loadStepControl
         label easyIterations_;
         scalar maxRotationStep_;
 
+        //- writeInterval with writeControl adjustableRunTime (its write
+        //- times are hit), else -1
+        scalar writeInterval_;
+
         //- The step to try next
         scalar nextDeltaT_;
 

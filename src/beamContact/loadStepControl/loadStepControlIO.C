@@ -13,34 +13,11 @@ License
 #include "loadStepControl.H"
 #include "dictionaryChecks.H"
 #include "postProcessingFile.H"
-#include "IOdictionary.H"
+#include "uniformState.H"
 #include "Switch.H"
 #include "mathematicalConstants.H"
 
 #include <cmath>
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- The IOobject of <time>/uniform/loadStep
-Foam::IOobject loadStepIO(const Foam::Time& runTime, const bool read)
-{
-    return Foam::IOobject
-    (
-        "loadStep",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        read ? Foam::IOobject::READ_IF_PRESENT : Foam::IOobject::NO_READ,
-        Foam::IOobject::NO_WRITE,
-        false
-    );
-}
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -138,9 +115,19 @@ void Foam::loadStepControl::readControls()
             << exit(FatalIOError);
     }
 
+    const word writeControl
+    (
+        controlDict.getOrDefault<word>("writeControl", "timeStep")
+    );
+    if (writeControl == "adjustableRunTime" || writeControl == "adjustable")
+    {
+        writeInterval_ =
+            dictionaryChecks::getPositive(controlDict, "writeInterval");
+    }
+
     // The first step: deltaT, or the next step of the run restarted from
     nextDeltaT_ = dt;
-    IOdictionary loadStep(loadStepIO(runTime_, true));
+    IOdictionary loadStep(uniformState::io(runTime_, "loadStep", true));
     loadStep.readIfPresent("deltaT", nextDeltaT_);
     nextDeltaT_ = min(nextDeltaT_, maxDeltaT_);
 }
@@ -152,17 +139,9 @@ void Foam::loadStepControl::writeTime() const
     model_.write();
     if (adjust_)
     {
-        IOdictionary loadStep(loadStepIO(runTime_, false));
+        IOdictionary loadStep(uniformState::io(runTime_, "loadStep", false));
         loadStep.add("deltaT", nextDeltaT_);
-        ok =
-            loadStep.writeObject
-            (
-                IOstream::ASCII,
-                IOstream::currentVersion,
-                IOstream::UNCOMPRESSED,
-                true
-            )
-         && ok;
+        ok = uniformState::write(loadStep) && ok;
     }
     if (!ok)
     {

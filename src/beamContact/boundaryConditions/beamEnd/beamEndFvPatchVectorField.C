@@ -74,11 +74,13 @@ void Foam::beamEndFvPatchVectorField::checkFieldFile
             << exit(FatalError);
     }
 
-    // The header sets the stream format (ascii or binary)
+    // The header sets the stream format (ascii or binary); a patch given
+    // twice is an error
     IFstream is(path);
     IOobject header(io);
     header.readHeader(is);
-    const dictionary fieldDict(is);
+    dictionary fieldDict;
+    dictionaryChecks::readStrict(is, fieldDict);
     const dictionary& bf = fieldDict.subDict("boundaryField");
     const wordList valid(validTypes(io.name()));
     const wordList patchNames(mesh.boundaryMesh().names());

@@ -134,7 +134,8 @@ public:
         static wordList validTypes(const word& fieldName);
 
         //- Check the boundaryField of a field file before it is read:
-        //- every entry names an existing patch and a valid condition type
+        //- every entry names an existing patch (once) and a valid condition
+        //- type
         static void checkFieldFile(const IOobject& io, const fvMesh& mesh);
 
 

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "beamContactModel.H"
+#include "uniformState.H"
 #include "postProcessingFile.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -81,23 +82,9 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
 void Foam::beamContactModel::writeState(const Time& runTime) const
 {
     // Multipliers to the last digit whatever the writePrecision (where the
-    // nested update stops within gapTolerance depends on them): the
-    // entries are stored as text at the default precision
-    const unsigned precision = IOstream::defaultPrecision(17);
-
-    IOdictionary state
-    (
-        IOobject
-        (
-            "contactState",
-            runTime.timeName(),
-            "uniform",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
+    // nested update stops within gapTolerance depends on them)
+    const uniformState::fullPrecision digits;
+    IOdictionary state(uniformState::io(runTime, "contactState", false));
     const label n = pairs_.size();
     wordList kind(n), beamA(n), beamB(n);
     scalarList s(n), u(n), lambda(n);
@@ -124,16 +111,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("lambda", lambda);
     state.add("relaxation", relaxation_);
     state.add("active", active);
-    // ASCII whatever the writeFormat: a binary list in a dictionary entry
-    // cannot be read back
-    state.writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
+    uniformState::write(state);
 }
 
 
@@ -176,16 +154,7 @@ void Foam::beamContactModel::writeLineForces(const Time& runTime) const
 
 bool Foam::beamContactModel::readState(const Time& runTime)
 {
-    IOobject io
-    (
-        "contactState",
-        runTime.timeName(),
-        "uniform",
-        runTime,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject io(uniformState::io(runTime, "contactState", true));
     if (!io.typeHeaderOk<IOdictionary>(true))
     {
         return false;

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "uniformState.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::IOobject Foam::uniformState::io
+(
+    const Time& runTime,
+    const word& name,
+    const bool read
+)
+{
+    return IOobject
+    (
+        name,
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        read ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+bool Foam::uniformState::write(const IOdictionary& dict)
+{
+    return dict.writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Namespace
+    Foam::uniformState
+
+Description
+    The restart state of the solver in <time>/uniform/<name> dictionaries
+    (beamState, contactState, loadStep): not registered, read if present,
+    written in ASCII whatever the writeFormat (a binary list in a
+    dictionary entry cannot be read back), and with fullPrecision to the
+    last bit.
+
+SourceFiles
+    uniformState.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef uniformState_H
+#define uniformState_H
+
+#include "IOdictionary.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace uniformState
+{
+
+//- The IOobject of <time>/uniform/name of the current time (read: if
+//- present)
+IOobject io(const Time& runTime, const word& name, const bool read);
+
+//- Write dict in ASCII; true if written
+bool write(const IOdictionary& dict);
+
+//- While in scope, entries added to a dictionary keep all 17 digits (they
+//- are stored as text at the default precision)
+class fullPrecision
+{
+    const unsigned precision_;
+
+public:
+
+    fullPrecision()
+    :
+        precision_(IOstream::defaultPrecision(17))
+    {}
+
+    ~fullPrecision()
+    {
+        IOstream::defaultPrecision(precision_);
+    }
+};
+
+} // End namespace uniformState
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
