@@ -270,13 +270,13 @@ Foam::beamSystem& Foam::beamModel::assemble
 }
 
 
-bool Foam::beamModel::contactChanged()
+bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
 {
     return
         contact_.valid()
      && (
             contact_->updateActiveSet(true)
-         || contact_->updateMultipliersNested()
+         || contact_->updateMultipliersNested(solver)
         );
 }
 

@@ -169,8 +169,9 @@ public:
 
         //- After a converged Newton solve: re-check the contact active set
         //- and make the nested multiplier update; true if either changed
-        //- (the step is not converged yet)
-        bool contactChanged();
+        //- (the step is not converged yet). solver holds the factorised
+        //- tangent of the last Newton iteration
+        bool contactChanged(beamLinearSolver& solver);
 
         //- Empty, or the message of a contact pass-through
         string contactPassThrough(const scalar t) const;

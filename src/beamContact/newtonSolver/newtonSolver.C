@@ -231,7 +231,7 @@ bool Foam::newtonSolver::solve
             // while the contact active set or multipliers change
             model.assemble(t, false);
             const bool ends = model.endsConverged();
-            const bool changed = ends && model.contactChanged();
+            const bool changed = ends && model.contactChanged(*linearSolver_);
             assemblyTime_ += timer_.timeIncrement();
             if (ends && !changed)
             {

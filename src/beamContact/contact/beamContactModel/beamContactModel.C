@@ -176,8 +176,6 @@ Foam::beamContactModel::beamContactModel
     pairs_(),
     kernels_(),
     stored_(),
-    relaxation_(1),
-    relaxationStored_(1),
     updates_(0),
     stepUpdates_(0),
     timer_(),

@@ -120,6 +120,7 @@ SourceFiles
     beamContactModelForces.C
     beamContactModelSearch.C
     beamContactModelActiveSet.C
+    beamContactModelMultipliers.C
     beamContactModelIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -129,6 +130,7 @@ SourceFiles
 
 #include "beamCollection.H"
 #include "beamSystem.H"
+#include "beamLinearSolver.H"
 #include "beamContactLaw.H"
 #include "hermiteCentreline.H"
 #include "pointContact.H"
@@ -167,10 +169,6 @@ public:
 
         //- Multiplier (augmented Lagrangian)
         scalar lambda;
-
-        //- Multiplier and gap of the previous nested update in this step
-        //- (lambdaOld < 0: none yet)
-        scalar lambdaOld, gapOld;
 
         bool active;
 
@@ -234,11 +232,6 @@ private:
         //- Tracked pairs of the last converged step
         DynamicList<contactPair> stored_;
 
-        //- Relaxation factors of the nested multiplier update (Aitken) of
-        //- point and line contacts
-        FixedList<scalar, 2> relaxation_;
-        FixedList<scalar, 2> relaxationStored_;
-
         //- Multiplier updates in the current step and the last converged
         label updates_;
         label stepUpdates_;
@@ -279,6 +272,51 @@ private:
 
         //- Add the node forces of pair i to the system
         void addPair(const label i, beamSystem& system, const bool jac);
+
+        //- Per node of the kernel of pair i: its cell, end (or -1), the
+        //- derivatives dp/dw, dp/dpsi of its position with respect to the
+        //- cell's unknowns and the arm r_b - r_C of an end node (else 0)
+        void nodeMaps
+        (
+            const label i,
+            FixedList<label, pointContact::maxNodes>& cell,
+            FixedList<label, pointContact::maxNodes>& end,
+            FixedList<tensor, pointContact::maxNodes>& Pw,
+            FixedList<tensor, pointContact::maxNodes>& Ppsi,
+            FixedList<vector, pointContact::maxNodes>& arm
+        ) const;
+
+        //- Nested update: the residual of the forces v_j (per unit of the
+        //- multiplier) of the pairs due[j]
+        void multiplierForces
+        (
+            const labelUList& due,
+            const scalarUList& v,
+            List<vector>& Rn,
+            List<vector>& Rm
+        ) const;
+
+        //- Nested update: the linearised gap changes of the pairs due for
+        //- the corrections (dw, dpsi)
+        void gapChanges
+        (
+            const labelUList& due,
+            const UList<vector>& dw,
+            const UList<vector>& dpsi,
+            scalarField& dg
+        ) const;
+
+        //- Nested update: the multiplier changes that close the gaps g of
+        //- the pairs due to first order (GMRES on dg/dlambda, each product
+        //- a substitution with the factorised tangent); false if GMRES
+        //- broke down
+        bool multiplierCorrection
+        (
+            const labelUList& due,
+            const scalarField& g,
+            beamLinearSolver& solver,
+            scalarField& dLambda
+        ) const;
 
         //- Node j of beam bi: its cell, and for end nodes the end (else -1)
         void node
@@ -391,8 +429,9 @@ public:
         void updateMultipliersInside(const label iteration);
 
         //- After a converged Newton solve: nested multiplier update if a
-        //- gap is above gapTolerance; true if the multipliers changed
-        bool updateMultipliersNested();
+        //- gap is above gapTolerance, with solver holding the factorised
+        //- tangent of the last iteration; true if the multipliers changed
+        bool updateMultipliersNested(beamLinearSolver& solver);
 
         //- Empty, or the message of a pass-through in the current state
         string passThrough(const scalar t) const;

@@ -129,7 +129,6 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         if (!active && law(p).multipliers())
         {
             p.lambda = 0;
-            p.lambdaOld = -1;
         }
         keep(p);
     }
@@ -171,154 +170,6 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         checkNew(pairs_[i], kernels_[i]);
     }
     return changed;
-}
-
-
-void Foam::beamContactModel::updateMultipliersInside(const label iteration)
-{
-    if (iteration < 3)
-    {
-        return;
-    }
-    bool any = false;
-    forAll(pairs_, i)
-    {
-        contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if
-        (
-            p.active && p.valid && L.multipliers() && L.insideNewton()
-         && updates_ < L.maxUpdates()
-        )
-        {
-            p.lambda = L.updated(kernels_[i].gap, p.lambda);
-            any = true;
-        }
-    }
-    updates_ += any;
-}
-
-
-void Foam::beamContactModel::warnUpdates() const
-{
-    // A converged step whose multipliers ran out of updates with a gap
-    // still beyond the tolerance
-    scalar worst = 0;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if (p.active && p.valid && L.multipliers())
-        {
-            const scalar g = mag(kernels_[i].gap);
-            if (g >= L.gapTolerance())
-            {
-                worst = max(worst, g);
-            }
-        }
-    }
-    if (worst > 0)
-    {
-        WarningInFunction
-            << "The augmented Lagrangian multipliers used all maxUpdates ("
-            << updates_ << ") of the step with a gap |g| = " << worst
-            << " m still above gapTolerance: the step is accepted as a"
-            << " penalty solution; raise maxUpdates or take smaller steps"
-            << endl;
-    }
-}
-
-
-bool Foam::beamContactModel::updateMultipliersNested()
-{
-    // Contacts whose law has multipliers and whose gap is not yet within
-    // its tolerance (while updates are left)
-    bool insideDue = false;
-    bool nestedDue = false;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if
-        (
-            p.active && p.valid && L.multipliers()
-         && mag(kernels_[i].gap) >= L.gapTolerance()
-         && updates_ < L.maxUpdates()
-        )
-        {
-            (L.insideNewton() ? insideDue : nestedDue) = true;
-        }
-    }
-    if (!nestedDue)
-    {
-        // Inside Newton: not converged until the gaps are
-        if (!insideDue)
-        {
-            warnUpdates();
-        }
-        return insideDue;
-    }
-
-    // Eq. 35, lambda <- lambda - p_n g, assumes dg/dlambda = 1/p_n (a rigid
-    // structure) and contracts only by K/(K + p_n) per update (K the
-    // stiffness of the structure at the contact, often >> p_n). The update
-    // is relaxed, lambda <- lambda - omega p_n g, with Aitken's factor
-    // (Irons and Tuck) from the last two updates of the step over all
-    // contacts, omega <- -omega (d0 . (d1 - d0))/|d1 - d0|^2 with d the
-    // plain updates -p_n g: the same fixed point g = 0; for a single
-    // contact it is the secant. The factor changes by at most 2 per update
-    // and is halved when the gaps grew (a jump of the multipliers can throw
-    // Newton off); the first update of a step takes the last factor.
-    // One factor per kind (0 point, 1 line); at most 5 for line contacts,
-    // whose multipliers are coupled along the line: larger factors made
-    // those of the twisted pair (tutorials/lineContact) oscillate
-    const scalar maxRelaxation[2] = {1e4, 5};
-    for (label kind = 0; kind < 2; ++kind)
-    {
-        scalar num = 0, den = 0, norm0 = 0, norm1 = 0;
-        forAll(pairs_, i)
-        {
-            const contactPair& p = pairs_[i];
-            const beamContactLaw& L = law(p);
-            if
-            (
-                p.line == bool(kind) && p.active && p.valid
-             && L.multipliers() && !L.insideNewton() && p.lambdaOld >= 0
-            )
-            {
-                const scalar d0 = -L.penalty()*p.gapOld;
-                const scalar d1 = -L.penalty()*kernels_[i].gap;
-                num += d0*(d1 - d0);
-                den += sqr(d1 - d0);
-                norm0 += sqr(d0);
-                norm1 += sqr(d1);
-            }
-        }
-        if (den > 0)
-        {
-            // At most a factor of 2 per update, halved where the gaps grew
-            scalar& w = relaxation_[kind];
-            const scalar omega = (norm1 > norm0) ? 0.5*w : -w*num/den;
-            w = min(max(min(max(omega, 0.5*w), 2*w), 0.1), maxRelaxation[kind]);
-        }
-    }
-    forAll(pairs_, i)
-    {
-        contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if (!p.active || !p.valid || !L.multipliers() || L.insideNewton())
-        {
-            continue;
-        }
-        const scalar g = kernels_[i].gap;
-        p.lambdaOld = p.lambda;
-        p.gapOld = g;
-        p.lambda =
-            max(scalar(0), p.lambda - relaxation_[p.line]*L.penalty()*g);
-    }
-
-    ++updates_;
-    return true;
 }
 
 
@@ -385,11 +236,9 @@ void Foam::beamContactModel::storeState()
         {
             pairs_[i].normal = kernels_[i].d;
         }
-        pairs_[i].lambdaOld = -1;
         pairs_[i].switched = false;
     }
     stored_ = pairs_;
-    relaxationStored_ = relaxation_;
     newTooDeep_.clear();
     stepUpdates_ = updates_;
     updates_ = 0;
@@ -399,7 +248,6 @@ void Foam::beamContactModel::storeState()
 void Foam::beamContactModel::restoreState()
 {
     pairs_ = stored_;
-    relaxation_ = relaxationStored_;
     newTooDeep_.clear();
     updates_ = 0;
 }

@@ -100,6 +100,7 @@ void Foam::beamContactModel::addPair
     FixedList<label, pointContact::maxNodes> cell, end;
     FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
     FixedList<vector, pointContact::maxNodes> arm;
+    nodeMaps(i, cell, end, Pw, Ppsi, arm);
 
     // Predictor (first iteration): the change of a prescribed end node
     // still to be applied, linearised as the beam faces do
@@ -107,24 +108,13 @@ void Foam::beamContactModel::addPair
     bool predictor = false;
     for (label n = 0; n < k.nNodes; ++n)
     {
-        const bool onA = (n < k.a.size);
-        const label bi = onA ? p.beamA : p.beamB;
-        const label j = onA ? k.a.first + n : k.b.first + n - k.a.size;
-        node(bi, j, cell[n], end[n]);
-        Pw[n] = tensor::I;
-        Ppsi[n] = Zero;
-        arm[n] = Zero;
         dwPrescribed[n] = Zero;
         if (end[n] >= 0)
         {
-            const beam& b = beams_[bi];
-            const beam::endNode& e = b.end(end[n]);
-            const label c = cell[n] - b.start();
-            Pw[n] = e.Gww;
-            Ppsi[n] = e.Gwpsi;
-            arm[n] = e.r - (b.r0()[c] + b.w()[c]);
-            dwPrescribed[n] = e.dwPrescribed;
-            predictor = predictor || (magSqr(e.dwPrescribed) > 0);
+            const bool onA = (n < k.a.size);
+            const beam& b = beams_[onA ? p.beamA : p.beamB];
+            dwPrescribed[n] = b.end(end[n]).dwPrescribed;
+            predictor = predictor || (magSqr(dwPrescribed[n]) > 0);
         }
     }
 
@@ -168,6 +158,40 @@ void Foam::beamContactModel::addPair
             beamSystem::block& B = system(cell[n], cell[n]);
             B.mw -= Fx & (Pw[n] - tensor::I);
             B.mpsi -= Fx & Ppsi[n];
+        }
+    }
+}
+
+
+void Foam::beamContactModel::nodeMaps
+(
+    const label i,
+    FixedList<label, pointContact::maxNodes>& cell,
+    FixedList<label, pointContact::maxNodes>& end,
+    FixedList<tensor, pointContact::maxNodes>& Pw,
+    FixedList<tensor, pointContact::maxNodes>& Ppsi,
+    FixedList<vector, pointContact::maxNodes>& arm
+) const
+{
+    const contactPair& p = pairs_[i];
+    const pointContact& k = kernels_[i];
+    for (label n = 0; n < k.nNodes; ++n)
+    {
+        const bool onA = (n < k.a.size);
+        const label bi = onA ? p.beamA : p.beamB;
+        const label j = onA ? k.a.first + n : k.b.first + n - k.a.size;
+        node(bi, j, cell[n], end[n]);
+        Pw[n] = tensor::I;
+        Ppsi[n] = Zero;
+        arm[n] = Zero;
+        if (end[n] >= 0)
+        {
+            const beam& b = beams_[bi];
+            const beam::endNode& e = b.end(end[n]);
+            const label c = cell[n] - b.start();
+            Pw[n] = e.Gww;
+            Ppsi[n] = e.Gwpsi;
+            arm[n] = e.r - (b.r0()[c] + b.w()[c]);
         }
     }
 }

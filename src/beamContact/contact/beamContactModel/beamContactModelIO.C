@@ -109,7 +109,6 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
     state.add("u", u);
     state.add("normal", normal);
     state.add("lambda", lambda);
-    state.add("relaxation", relaxation_);
     state.add("active", active);
     uniformState::write(state);
 }
@@ -170,13 +169,6 @@ bool Foam::beamContactModel::readState(const Time& runTime)
     const scalarList u(state.get<scalarList>("u"));
     const List<vector> normal(state.get<List<vector>>("normal"));
     const scalarList lambda(state.get<scalarList>("lambda"));
-    relaxation_ =
-        state.getOrDefault<FixedList<scalar, 2>>
-        (
-            "relaxation",
-            FixedList<scalar, 2>(1)
-        );
-    relaxationStored_ = relaxation_;
     const boolList active(state.get<boolList>("active"));
 
     const wordList names(beams_.names());
@@ -208,7 +200,7 @@ bool Foam::beamContactModel::readState(const Time& runTime)
             contactPair
             {
                 line, a, b, s[i], u[i], normal[i], lambda[i],
-                -1, 0, active[i], true, false
+                active[i], true, false
             }
         );
     }

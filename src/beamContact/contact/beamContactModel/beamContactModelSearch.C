@@ -90,7 +90,7 @@ void Foam::beamContactModel::searchPoint
         (
             contactPair
             {
-                false, bA, bB, s, u, k.d, 0, -1, 0,
+                false, bA, bB, s, u, k.d, 0,
                 pointLaw_->active(k.gap, 0), true, false
             }
         );
@@ -138,7 +138,7 @@ void Foam::beamContactModel::searchLine
             (
                 contactPair
                 {
-                    true, bA, bB, s, u, k.d, 0, -1, 0,
+                    true, bA, bB, s, u, k.d, 0,
                     lineLaw_->active(k.gap, 0), true, false
                 }
             );

@@ -171,6 +171,44 @@ void Foam::pointContact::evaluate
 }
 
 
+void Foam::pointContact::sensitivities
+(
+    FixedList<vector, maxNodes>& dsdp,
+    FixedList<vector, maxNodes>& dudp
+) const
+{
+    // The closest-point conditions: H (ds, du) = -(b1, b2) for
+    // the free parameters (a parameter held at a curve end does not vary)
+    scalar H[2][2];
+    closestPointMatrix(a, b, H);
+    scalar Hi[2][2] = {{0, 0}, {0, 0}};
+    if (!endA && !endB)
+    {
+        const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
+        Hi[0][0] = H[1][1]/det;
+        Hi[0][1] = -H[0][1]/det;
+        Hi[1][0] = -H[1][0]/det;
+        Hi[1][1] = H[0][0]/det;
+    }
+    else if (!endB)
+    {
+        Hi[1][1] = 1/H[1][1];
+    }
+    else if (!endA)
+    {
+        Hi[0][0] = 1/H[0][0];
+    }
+    for (label j = 0; j < nNodes; ++j)
+    {
+        const bool onA = (j < a.size);
+        const vector b1 = W[j]*a.dr + (onA ? dW[j]*D : Zero);
+        const vector b2 = W[j]*b.dr - (onA ? Zero : dW[j]*D);
+        dsdp[j] = -(Hi[0][0]*b1 + Hi[0][1]*b2);
+        dudp[j] = -(Hi[1][0]*b1 + Hi[1][1]*b2);
+    }
+}
+
+
 Foam::scalar Foam::pointContact::sinAngle() const
 {
     return mag(a.dr ^ b.dr)/max(mag(a.dr)*mag(b.dr), VSMALL);
@@ -195,42 +233,15 @@ void Foam::pointContact::forces
         return;
     }
 
-    // Sensitivities of the closest points: H (ds, du) = -(b1, b2) for
-    // the free parameters (a parameter held at a curve end does not vary)
-    scalar H[2][2];
-    closestPointMatrix(a, b, H);
-    scalar Hi[2][2] = {{0, 0}, {0, 0}};
-    if (!endA && !endB)
-    {
-        const scalar det = H[0][0]*H[1][1] - H[0][1]*H[1][0];
-        Hi[0][0] = H[1][1]/det;
-        Hi[0][1] = -H[0][1]/det;
-        Hi[1][0] = -H[1][0]/det;
-        Hi[1][1] = H[0][0]/det;
-    }
-    else if (!endB)
-    {
-        Hi[1][1] = 1/H[1][1];
-    }
-    else if (!endA)
-    {
-        Hi[0][0] = 1/H[0][0];
-    }
-
     // dF/dD: normal stiffness and rotation of the normal
     const tensor dd(d*d);
     const tensor K = df*dd + f/(sigma*max(dist, VSMALL))*(tensor::I - dd);
 
     FixedList<vector, maxNodes> dsdp, dudp;
+    sensitivities(dsdp, dudp);
     FixedList<tensor, maxNodes> dF;
     for (label j = 0; j < nNodes; ++j)
     {
-        const bool onA = (j < a.size);
-        const vector b1 = W[j]*a.dr + (onA ? dW[j]*D : Zero);
-        const vector b2 = W[j]*b.dr - (onA ? Zero : dW[j]*D);
-        dsdp[j] = -(Hi[0][0]*b1 + Hi[0][1]*b2);
-        dudp[j] = -(Hi[1][0]*b1 + Hi[1][1]*b2);
-
         const tensor dD = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
         dF[j] = K & dD;
     }
@@ -242,6 +253,20 @@ void Foam::pointContact::forces
         {
             dFnode[i][j] = W[i]*dF[j] + dW[i]*(F*dparam[j]);
         }
+    }
+}
+
+
+void Foam::pointContact::gapGradient(FixedList<vector, maxNodes>& dg) const
+{
+    // dg = d . dD (g = sigma |D| - R_A - R_B)
+    FixedList<vector, maxNodes> dsdp, dudp;
+    sensitivities(dsdp, dudp);
+    const scalar da = d & a.dr;
+    const scalar db = d & b.dr;
+    for (label j = 0; j < nNodes; ++j)
+    {
+        dg[j] = W[j]*d + da*dsdp[j] - db*dudp[j];
     }
 }
 

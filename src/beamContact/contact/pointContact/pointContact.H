@@ -104,6 +104,21 @@ public:
         FixedList<FixedList<tensor, maxNodes>, maxNodes> dFnode;
 
 
+private:
+
+    // Private Member Functions
+
+        //- ds/dp_j and du/dp_j of the closest points (zero for a parameter
+        //- held at an end)
+        void sensitivities
+        (
+            FixedList<vector, maxNodes>& dsdp,
+            FixedList<vector, maxNodes>& dudp
+        ) const;
+
+
+public:
+
     // Static Member Functions
 
         //- Closest points of A and B by Newton from (s, u); true if it
@@ -141,6 +156,9 @@ public:
 
         //- Sine of the crossing angle of the tangents
         scalar sinAngle() const;
+
+        //- dg/dp_j of the gap with respect to the node positions
+        void gapGradient(FixedList<vector, maxNodes>& dg) const;
 
         //- Node forces for the force magnitude f and df/dg, and (if jac)
         //- the derivatives of those of the first nRows nodes

@@ -12,12 +12,39 @@ License
 
 #include "beamLinearSolver.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
     defineTypeNameAndDebug(beamLinearSolver, 0);
     defineRunTimeSelectionTable(beamLinearSolver, dictionary);
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+bool Foam::beamLinearSolver::finite
+(
+    const UList<vector>& dw,
+    const UList<vector>& dpsi
+)
+{
+    for (const UList<vector>* x : {&dw, &dpsi})
+    {
+        for (const vector& v : *x)
+        {
+            for (direction a = 0; a < 3; ++a)
+            {
+                if (!std::isfinite(v[a]))
+                {
+                    return false;
+                }
+            }
+        }
+    }
+    return true;
 }
 
 

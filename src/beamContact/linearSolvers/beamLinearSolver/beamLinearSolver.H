@@ -46,6 +46,14 @@ namespace Foam
 
 class beamLinearSolver
 {
+protected:
+
+    // Protected Member Functions
+
+        //- Are all components of dw and dpsi finite?
+        static bool finite(const UList<vector>& dw, const UList<vector>& dpsi);
+
+
 public:
 
     //- Runtime type information
@@ -86,6 +94,16 @@ public:
         virtual bool solve
         (
             beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        ) = 0;
+
+        //- Solve J dx = -R for another R (Rn, Rm per cell) with the matrix
+        //- of the last successful solve(), without factorising again
+        virtual void solveAgain
+        (
+            const UList<vector>& Rn,
+            const UList<vector>& Rm,
             List<vector>& dw,
             List<vector>& dpsi
         ) = 0;

@@ -307,7 +307,8 @@ bool Foam::beamLinearSolvers::blockLU::factorise()
 Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
 :
     beamLinearSolver(),
-    analysedVersion_(-1)
+    analysedVersion_(-1),
+    fellBack_(false)
 {}
 
 
@@ -328,6 +329,7 @@ bool Foam::beamLinearSolvers::blockLU::solve
     }
 
     scatter(system);
+    fellBack_ = false;
     if (!factorise())
     {
         if (!fallback_.valid())
@@ -341,12 +343,31 @@ bool Foam::beamLinearSolvers::blockLU::solve
             dict.add("linearSolver", "sparseLU");
             fallback_ = beamLinearSolver::New(dict);
         }
+        fellBack_ = true;
         return fallback_->solve(system, dw, dpsi);
     }
 
+    solveAgain(system.Rn(), system.Rm(), dw, dpsi);
+    return finite(dw, dpsi);
+}
+
+
+void Foam::beamLinearSolvers::blockLU::solveAgain
+(
+    const UList<vector>& Rn,
+    const UList<vector>& Rm,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    if (fellBack_)
+    {
+        fallback_->solveAgain(Rn, Rm, dw, dpsi);
+        return;
+    }
+    const label n = Rn.size();
+
     // Right-hand side -R in elimination order
-    const List<vector>& Rn = system.Rn();
-    const List<vector>& Rm = system.Rm();
     for (label i = 0; i < n; ++i)
     {
         for (int a = 0; a < 3; ++a)
@@ -392,19 +413,12 @@ bool Foam::beamLinearSolvers::blockLU::solve
 
     dw.setSize(n);
     dpsi.setSize(n);
-    bool finite = true;
     for (label i = 0; i < n; ++i)
     {
         const scalar* xi = &x_[6*i];
         dw[order_[i]] = vector(xi[0], xi[1], xi[2]);
         dpsi[order_[i]] = vector(xi[3], xi[4], xi[5]);
-        for (int a = 0; a < 6; ++a)
-        {
-            finite = finite && std::isfinite(xi[a]);
-        }
     }
-
-    return finite;
 }
 
 

@@ -96,6 +96,9 @@ class blockLU
         //- Solver for systems with a singular pivot block (made on demand)
         autoPtr<beamLinearSolver> fallback_;
 
+        //- Was the last system solved by the fallback?
+        bool fellBack_;
+
 
     // Private Member Functions
 
@@ -130,6 +133,14 @@ public:
         virtual bool solve
         (
             beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        );
+
+        virtual void solveAgain
+        (
+            const UList<vector>& Rn,
+            const UList<vector>& Rm,
             List<vector>& dw,
             List<vector>& dpsi
         );

@@ -120,10 +120,22 @@ bool Foam::beamLinearSolvers::sparseLU::solve
         return false;
     }
 
-    Eigen::VectorXd rhs(n);
-    const List<vector>& Rn = system.Rn();
-    const List<vector>& Rm = system.Rm();
-    for (label c = 0; c < system.nCells(); ++c)
+    solveAgain(system.Rn(), system.Rm(), dw, dpsi);
+    return finite(dw, dpsi);
+}
+
+
+void Foam::beamLinearSolvers::sparseLU::solveAgain
+(
+    const UList<vector>& Rn,
+    const UList<vector>& Rm,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    const label nCells = Rn.size();
+    Eigen::VectorXd rhs(6*nCells);
+    for (label c = 0; c < nCells; ++c)
     {
         for (int i = 0; i < 3; ++i)
         {
@@ -132,17 +144,15 @@ bool Foam::beamLinearSolvers::sparseLU::solve
         }
     }
 
-    const Eigen::VectorXd x = d.lu.solve(rhs);
+    const Eigen::VectorXd x = data_->lu.solve(rhs);
 
-    dw.setSize(system.nCells());
-    dpsi.setSize(system.nCells());
-    for (label c = 0; c < system.nCells(); ++c)
+    dw.setSize(nCells);
+    dpsi.setSize(nCells);
+    for (label c = 0; c < nCells; ++c)
     {
         dw[c] = vector(x(6*c), x(6*c + 1), x(6*c + 2));
         dpsi[c] = vector(x(6*c + 3), x(6*c + 4), x(6*c + 5));
     }
-
-    return x.allFinite();
 }
 
 

@@ -72,6 +72,14 @@ public:
             List<vector>& dw,
             List<vector>& dpsi
         );
+
+        virtual void solveAgain
+        (
+            const UList<vector>& Rn,
+            const UList<vector>& Rm,
+            List<vector>& dw,
+            List<vector>& dpsi
+        );
 };
 
 

@@ -19,12 +19,15 @@ Description
     - nested (default): Newton converges with lambda fixed, then every
       active multiplier is updated, until |g| < gapTolerance for every
       active contact or maxUpdates updates were made in the step; Newton
-      keeps its quadratic convergence within each solve. The update is
-      lambda <- max(0, lambda - g/slope) with the secant slope dg/dlambda
-      of the contact's last two updates (or of its last step); without
-      one, slope = 1/p_n, which is Eq. 35. Same fixed point g = 0, reached
-      in a few updates where Eq. 35 contracts only by K/(K + p_n) per
-      update (K the stiffness of the structure at the contact);
+      keeps its quadratic convergence within each solve. The update is a
+      Newton step on the multipliers, S dlambda = -g with S = dg/dlambda
+      of the structure linearised at the converged state (GMRES, each
+      product one substitution with the factorised tangent; contacts whose
+      multiplier would turn negative are released from it): a few updates
+      per step where Eq. 35, lambda <- lambda - p_n g (S = 1/p_n),
+      contracts the gaps only by K/(K + p_n) per update (K the stiffness
+      of the structure at the contact, often >> p_n): the same fixed point
+      g = 0 (beamContactModelMultipliers.C);
     - insideNewton (the paper's): updated at every Newton iteration from the
       third of a step on (Uzawa); converges linearly.
 

@@ -1,0 +1,383 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+Description
+    Multipliers of the augmented Lagrangian law: the update inside Newton
+    (Eq. 35 at every iteration) and the nested update, a Newton step on the
+    multipliers: with the structure linearised at the converged state, the
+    gaps respond to multiplier changes dlambda as dg = S dlambda,
+    S = G dx/dlambda, dx/dlambda = -J^-1 B (B the forces of unit
+    multipliers, G = dg/dx the gap gradients, J the Newton tangent with the
+    penalty stiffness). The update solves S dlambda = -g. Eq. 35
+    (dlambda = -p_n g, i.e. S = 1/p_n, a rigid structure) contracts the gaps
+    only by K/(K + p_n) per update, K the stiffness of the structure at the
+    contact, which for a line of contacts between stiff beams is >> p_n in
+    its short-wave modes: hundreds of updates per step. S is dense (every
+    contact feels every other through the beams) but its products are
+    cheap: one substitution with the factorised tangent of the last Newton
+    iteration and the gap gradients. So S dlambda = -g is solved by GMRES
+    (right preconditioned by the Eq. 35 step p_n, so that it starts as
+    Eq. 35 would and mixed point and line contacts are scaled alike), never
+    forming S. The fixed point is the same, g = 0.
+
+\*---------------------------------------------------------------------------*/
+
+#include "beamContactModel.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beamContactModel::multiplierForces
+(
+    const labelUList& due,
+    const scalarUList& v,
+    List<vector>& Rn,
+    List<vector>& Rm
+) const
+{
+    FixedList<label, pointContact::maxNodes> cell, end;
+    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
+    FixedList<vector, pointContact::maxNodes> arm;
+    forAll(due, j)
+    {
+        const label i = due[j];
+        const pointContact& k = kernels_[i];
+        const scalar LC =
+            pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
+        nodeMaps(i, cell, end, Pw, Ppsi, arm);
+        for (label n = 0; n < nForcedNodes(i); ++n)
+        {
+            const vector Fn((v[j]*LC*k.W[n])*k.d);
+            Rn[cell[n]] += Fn;
+            Rm[cell[n]] += arm[n] ^ Fn;
+        }
+    }
+}
+
+
+void Foam::beamContactModel::gapChanges
+(
+    const labelUList& due,
+    const UList<vector>& dw,
+    const UList<vector>& dpsi,
+    scalarField& dg
+) const
+{
+    FixedList<label, pointContact::maxNodes> cell, end;
+    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
+    FixedList<vector, pointContact::maxNodes> arm;
+    FixedList<vector, pointContact::maxNodes> dgdp;
+    dg.setSize(due.size());
+    forAll(due, j)
+    {
+        const label i = due[j];
+        const pointContact& k = kernels_[i];
+        k.gapGradient(dgdp);
+        nodeMaps(i, cell, end, Pw, Ppsi, arm);
+        dg[j] = 0;
+        for (label n = 0; n < k.nNodes; ++n)
+        {
+            const label c = cell[n];
+            dg[j] += dgdp[n] & ((Pw[n] & dw[c]) + (Ppsi[n] & dpsi[c]));
+        }
+    }
+}
+
+
+bool Foam::beamContactModel::multiplierCorrection
+(
+    const labelUList& due,
+    const scalarField& g,
+    beamLinearSolver& solver,
+    scalarField& dLambda
+) const
+{
+    const label n = due.size();
+    dLambda.setSize(n);
+    dLambda = 0;
+
+    // Preconditioner (the Eq. 35 step) and the residual to reach: a tenth
+    // of the smallest gap tolerance (the linearisation error of the
+    // structure is what remains)
+    scalarField step(n);
+    scalar target = GREAT;
+    forAll(due, j)
+    {
+        const beamContactLaw& L = law(pairs_[due[j]]);
+        step[j] = L.penalty();
+        target = min(target, 0.1*L.gapTolerance());
+    }
+    const scalar beta = ::sqrt(sumSqr(g));
+    if (!(beta > target))
+    {
+        return std::isfinite(beta);
+    }
+
+    // GMRES on (S P) z = -g, dlambda = P z, with modified Gram-Schmidt and
+    // Givens rotations
+    const label m = min(n, label(60));
+    List<scalarField> V(m + 1);
+    List<scalarList> H(m, scalarList(m + 1, scalar(0)));
+    scalarList cs(m, scalar(0)), sn(m, scalar(0)), e(m + 1, scalar(0));
+    V[0] = -g/beta;
+    e[0] = beta;
+
+    List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
+    scalarField w;
+    label k = 0;
+    for (; k < m; ++k)
+    {
+        // w = S P V_k
+        Rn = Zero;
+        Rm = Zero;
+        multiplierForces(due, step*V[k], Rn, Rm);
+        solver.solveAgain(Rn, Rm, dw, dpsi);
+        gapChanges(due, dw, dpsi, w);
+
+        scalarList& h = H[k];
+        for (label i = 0; i <= k; ++i)
+        {
+            h[i] = sum(w*V[i]);
+            w -= h[i]*V[i];
+        }
+        h[k + 1] = ::sqrt(sumSqr(w));
+        if (!std::isfinite(h[k + 1]))
+        {
+            return false;
+        }
+        const bool breakdown = !(h[k + 1] > 0);
+        if (!breakdown)
+        {
+            V[k + 1] = w/h[k + 1];
+        }
+
+        // Rotate the new column, then zero its subdiagonal entry
+        for (label i = 0; i < k; ++i)
+        {
+            const scalar t = cs[i]*h[i] + sn[i]*h[i + 1];
+            h[i + 1] = -sn[i]*h[i] + cs[i]*h[i + 1];
+            h[i] = t;
+        }
+        const scalar r = ::sqrt(sqr(h[k]) + sqr(h[k + 1]));
+        if (!(r > 0))
+        {
+            return false;
+        }
+        cs[k] = h[k]/r;
+        sn[k] = h[k + 1]/r;
+        h[k] = r;
+        h[k + 1] = 0;
+        e[k + 1] = -sn[k]*e[k];
+        e[k] = cs[k]*e[k];
+
+        if (mag(e[k + 1]) <= target || breakdown)
+        {
+            ++k;
+            break;
+        }
+    }
+
+    // z = sum_i y_i V_i with H y = e (upper triangular)
+    scalarList y(k, scalar(0));
+    for (label i = k - 1; i >= 0; --i)
+    {
+        scalar t = e[i];
+        for (label j = i + 1; j < k; ++j)
+        {
+            t -= H[j][i]*y[j];
+        }
+        y[i] = t/H[i][i];
+    }
+    for (label i = 0; i < k; ++i)
+    {
+        dLambda += y[i]*V[i];
+    }
+    dLambda *= step;
+    return std::isfinite(sum(mag(dLambda)));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::beamContactModel::updateMultipliersInside(const label iteration)
+{
+    if (iteration < 3)
+    {
+        return;
+    }
+    bool any = false;
+    forAll(pairs_, i)
+    {
+        contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if
+        (
+            p.active && p.valid && L.multipliers() && L.insideNewton()
+         && updates_ < L.maxUpdates()
+        )
+        {
+            p.lambda = L.updated(kernels_[i].gap, p.lambda);
+            any = true;
+        }
+    }
+    updates_ += any;
+}
+
+
+void Foam::beamContactModel::warnUpdates() const
+{
+    // A converged step whose multipliers ran out of updates with a gap
+    // still beyond the tolerance
+    scalar worst = 0;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if (p.active && p.valid && L.multipliers())
+        {
+            const scalar g = mag(kernels_[i].gap);
+            if (g >= L.gapTolerance())
+            {
+                worst = max(worst, g);
+            }
+        }
+    }
+    if (worst > 0)
+    {
+        WarningInFunction
+            << "The augmented Lagrangian multipliers used all maxUpdates ("
+            << updates_ << ") of the step with a gap |g| = " << worst
+            << " m still above gapTolerance: the step is accepted as a"
+            << " penalty solution; raise maxUpdates or take smaller steps"
+            << endl;
+    }
+}
+
+
+bool Foam::beamContactModel::updateMultipliersNested
+(
+    beamLinearSolver& solver
+)
+{
+    // Contacts whose law has multipliers and whose gap is not yet within
+    // its tolerance (while updates are left)
+    bool insideDue = false;
+    bool nestedDue = false;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if
+        (
+            p.active && p.valid && L.multipliers()
+         && mag(kernels_[i].gap) >= L.gapTolerance()
+         && updates_ < L.maxUpdates()
+        )
+        {
+            (L.insideNewton() ? insideDue : nestedDue) = true;
+        }
+    }
+    if (!nestedDue)
+    {
+        // Inside Newton: not converged until the gaps are
+        if (!insideDue)
+        {
+            warnUpdates();
+        }
+        return insideDue;
+    }
+
+    // The contacts with nested multipliers
+    DynamicList<label> due;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        if (p.active && p.valid && L.multipliers() && !L.insideNewton())
+        {
+            due.append(i);
+        }
+    }
+
+    // The Newton step on the multipliers, as an active-set method: a
+    // contact whose multiplier the step would make negative (its
+    // neighbours lift it) leaves the set with lambda = 0, and the step is
+    // solved again for the others, with the gap change of that release
+    scalarField dLambda;
+    labelList set(due);
+    DynamicList<label> released;
+    scalarField dgReleased(set.size(), 0);
+    List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
+    for (label pass = 0; pass < 10; ++pass)
+    {
+        scalarField g(set.size());
+        forAll(set, j)
+        {
+            g[j] = kernels_[set[j]].gap + dgReleased[j];
+        }
+        if (!multiplierCorrection(set, g, solver, dLambda))
+        {
+            // Eq. 35 if GMRES broke down
+            forAll(set, j)
+            {
+                dLambda[j] = -law(pairs_[set[j]]).penalty()*g[j];
+            }
+            break;
+        }
+
+        DynamicList<label> kept;
+        const label nReleased = released.size();
+        forAll(set, j)
+        {
+            if (pairs_[set[j]].lambda + dLambda[j] > 0)
+            {
+                kept.append(set[j]);
+            }
+            else
+            {
+                released.append(set[j]);
+            }
+        }
+        if (released.size() == nReleased || kept.empty())
+        {
+            break;
+        }
+        set = kept;
+
+        // Gap change of the kept contacts from the released multipliers
+        scalarField v(released.size());
+        forAll(released, j)
+        {
+            v[j] = -pairs_[released[j]].lambda;
+        }
+        Rn = Zero;
+        Rm = Zero;
+        multiplierForces(released, v, Rn, Rm);
+        solver.solveAgain(Rn, Rm, dw, dpsi);
+        gapChanges(set, dw, dpsi, dgReleased);
+    }
+    for (const label i : released)
+    {
+        pairs_[i].lambda = 0;
+    }
+    forAll(set, j)
+    {
+        contactPair& p = pairs_[set[j]];
+        p.lambda = max(scalar(0), p.lambda + dLambda[j]);
+    }
+
+    ++updates_;
+    return true;
+}
+
+
+// ************************************************************************* //
