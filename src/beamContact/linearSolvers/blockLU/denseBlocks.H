@@ -49,18 +49,30 @@ namespace denseBlocks
         }
     }
 
-    //- C -= A B
+    //- C -= A B. A row of C is accumulated in a local array: the compiler
+    //- cannot rule out that C overlaps A or B (restrict is off, see
+    //- Make/options), and would otherwise store and reload C after every
+    //- product (the same operations in the same order: bitwise the same)
     inline void subtractProduct(const scalar* A, const scalar* B, scalar* C)
     {
         for (int i = 0; i < 6; ++i)
         {
+            scalar c[6];
+            for (int j = 0; j < 6; ++j)
+            {
+                c[j] = C[6*i + j];
+            }
             for (int k = 0; k < 6; ++k)
             {
                 const scalar a = A[6*i + k];
                 for (int j = 0; j < 6; ++j)
                 {
-                    C[6*i + j] -= a*B[6*k + j];
+                    c[j] -= a*B[6*k + j];
                 }
+            }
+            for (int j = 0; j < 6; ++j)
+            {
+                C[6*i + j] = c[j];
             }
         }
     }
