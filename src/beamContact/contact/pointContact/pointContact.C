@@ -131,6 +131,27 @@ bool Foam::pointContact::closestPoints
 }
 
 
+void Foam::pointContact::trim(hermiteCentreline::point& pt)
+{
+    label lo = 0, hi = pt.size;
+    while (lo < hi - 1 && pt.N[lo] == 0)
+    {
+        ++lo;
+    }
+    while (hi - 1 > lo && pt.N[hi - 1] == 0)
+    {
+        --hi;
+    }
+    for (label i = lo; i < hi; ++i)
+    {
+        pt.N[i - lo] = pt.N[i];
+        pt.dN[i - lo] = pt.dN[i];
+    }
+    pt.first += lo;
+    pt.size = hi - lo;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::pointContact::evaluate
@@ -150,6 +171,14 @@ void Foam::pointContact::evaluate
     endB = endOfB;
     A.evaluate(s, a);
     B.evaluate(u, b);
+    if (endA)
+    {
+        trim(a);
+    }
+    if (endB)
+    {
+        trim(b);
+    }
 
     D = a.r - b.r;
     dist = mag(D);

@@ -108,6 +108,14 @@ private:
 
     // Private Member Functions
 
+        //- Drop the nodes of zero weight at either end of a point's
+        //- stencil. Only for a point whose parameter is held (a curve end,
+        //- a slave cell centre): its derivative weights dN enter nothing
+        //- then (ds/dp = 0), and the nodes of zero weight carry no force
+        //- and no stiffness; a held slave cell centre is a node, so one
+        //- node is left instead of four (fewer blocks, less fill)
+        static void trim(hermiteCentreline::point& pt);
+
         //- ds/dp_j and du/dp_j of the closest points (zero for a parameter
         //- held at an end)
         void sensitivities
