@@ -36,17 +36,23 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::beamContactModel::multiplierForces
+void Foam::beamContactModel::multiplierStencils
 (
     const labelUList& due,
-    const scalarUList& v,
-    List<vector>& Rn,
-    List<vector>& Rm
+    multiplierStencil& S
 ) const
 {
     FixedList<label, pointContact::maxNodes> cell, end;
     FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
-    FixedList<vector, pointContact::maxNodes> arm;
+    FixedList<vector, pointContact::maxNodes> arm, dgdp;
+    S.force.setSize(due.size() + 1);
+    S.gap.setSize(due.size() + 1);
+    S.forceCell.clear();
+    S.gapCell.clear();
+    S.Fn.clear();
+    S.Mn.clear();
+    S.Gw.clear();
+    S.Gpsi.clear();
     forAll(due, j)
     {
         const label i = due[j];
@@ -54,11 +60,44 @@ void Foam::beamContactModel::multiplierForces
         const scalar LC =
             pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
         nodeMaps(i, cell, end, Pw, Ppsi, arm);
+        k.gapGradient(dgdp);
+
+        S.force[j] = S.forceCell.size();
         for (label n = 0; n < nForcedNodes(i); ++n)
         {
-            const vector Fn((v[j]*LC*k.W[n])*k.d);
-            Rn[cell[n]] += Fn;
-            Rm[cell[n]] += arm[n] ^ Fn;
+            const vector Fn((LC*k.W[n])*k.d);
+            S.forceCell.append(cell[n]);
+            S.Fn.append(Fn);
+            S.Mn.append(arm[n] ^ Fn);
+        }
+        S.gap[j] = S.gapCell.size();
+        for (label n = 0; n < k.nNodes; ++n)
+        {
+            // dg = dgdp . (Pw dw + Ppsi dpsi)
+            S.gapCell.append(cell[n]);
+            S.Gw.append(dgdp[n] & Pw[n]);
+            S.Gpsi.append(dgdp[n] & Ppsi[n]);
+        }
+    }
+    S.force[due.size()] = S.forceCell.size();
+    S.gap[due.size()] = S.gapCell.size();
+}
+
+
+void Foam::beamContactModel::multiplierForces
+(
+    const multiplierStencil& S,
+    const scalarUList& v,
+    List<vector>& Rn,
+    List<vector>& Rm
+)
+{
+    forAll(v, j)
+    {
+        for (label e = S.force[j]; e < S.force[j + 1]; ++e)
+        {
+            Rn[S.forceCell[e]] += v[j]*S.Fn[e];
+            Rm[S.forceCell[e]] += v[j]*S.Mn[e];
         }
     }
 }
@@ -66,28 +105,20 @@ void Foam::beamContactModel::multiplierForces
 
 void Foam::beamContactModel::gapChanges
 (
-    const labelUList& due,
+    const multiplierStencil& S,
     const UList<vector>& dw,
     const UList<vector>& dpsi,
     scalarField& dg
-) const
+)
 {
-    FixedList<label, pointContact::maxNodes> cell, end;
-    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
-    FixedList<vector, pointContact::maxNodes> arm;
-    FixedList<vector, pointContact::maxNodes> dgdp;
-    dg.setSize(due.size());
-    forAll(due, j)
+    dg.setSize(S.gap.size() - 1);
+    forAll(dg, j)
     {
-        const label i = due[j];
-        const pointContact& k = kernels_[i];
-        k.gapGradient(dgdp);
-        nodeMaps(i, cell, end, Pw, Ppsi, arm);
         dg[j] = 0;
-        for (label n = 0; n < k.nNodes; ++n)
+        for (label e = S.gap[j]; e < S.gap[j + 1]; ++e)
         {
-            const label c = cell[n];
-            dg[j] += dgdp[n] & ((Pw[n] & dw[c]) + (Ppsi[n] & dpsi[c]));
+            const label c = S.gapCell[e];
+            dg[j] += (S.Gw[e] & dw[c]) + (S.Gpsi[e] & dpsi[c]);
         }
     }
 }
@@ -131,6 +162,8 @@ bool Foam::beamContactModel::multiplierCorrection
     V[0] = -g/beta;
     e[0] = beta;
 
+    multiplierStencil stencil;
+    multiplierStencils(due, stencil);
     List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
     scalarField w;
     label k = 0;
@@ -139,9 +172,9 @@ bool Foam::beamContactModel::multiplierCorrection
         // w = S P V_k
         Rn = Zero;
         Rm = Zero;
-        multiplierForces(due, step*V[k], Rn, Rm);
+        multiplierForces(stencil, step*V[k], Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
-        gapChanges(due, dw, dpsi, w);
+        gapChanges(stencil, dw, dpsi, w);
 
         scalarList& h = H[k];
         for (label i = 0; i <= k; ++i)
@@ -359,11 +392,14 @@ bool Foam::beamContactModel::updateMultipliersNested
         {
             v[j] = -pairs_[released[j]].lambda;
         }
+        multiplierStencil stencil;
         Rn = Zero;
         Rm = Zero;
-        multiplierForces(released, v, Rn, Rm);
+        multiplierStencils(released, stencil);
+        multiplierForces(stencil, v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
-        gapChanges(set, dw, dpsi, dgReleased);
+        multiplierStencils(set, stencil);
+        gapChanges(stencil, dw, dpsi, dgReleased);
     }
     for (const label i : released)
     {

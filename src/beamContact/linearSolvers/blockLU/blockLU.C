@@ -377,27 +377,31 @@ void Foam::beamLinearSolvers::blockLU::solveAgain
         }
     }
 
-    // Forward substitution with the unit lower factor
+    // Forward substitution with the unit lower factor (row i accumulated
+    // in a local array, which the compiler knows overlaps nothing)
+    scalar xi[6], y[6];
     for (label i = 0; i < n; ++i)
     {
+        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
         for (label s = rowStart_[i]; s < diag_[i]; ++s)
         {
             denseBlocks::subtractProductVector
             (
-                &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
+                &values_[36*s], &x_[6*cols_[s]], xi
             );
         }
+        std::copy(xi, xi + 6, &x_[6*i]);
     }
 
     // Back substitution with the upper factor
-    scalar y[6];
     for (label i = n - 1; i >= 0; --i)
     {
+        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
         for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
         {
             denseBlocks::subtractProductVector
             (
-                &values_[36*s], &x_[6*cols_[s]], &x_[6*i]
+                &values_[36*s], &x_[6*cols_[s]], xi
             );
         }
         for (int a = 0; a < 6; ++a)
@@ -405,7 +409,7 @@ void Foam::beamLinearSolvers::blockLU::solveAgain
             y[a] = 0;
             for (int b = 0; b < 6; ++b)
             {
-                y[a] += pivotInverse_[36*i + 6*a + b]*x_[6*i + b];
+                y[a] += pivotInverse_[36*i + 6*a + b]*xi[b];
             }
         }
         std::copy(y, y + 6, &x_[6*i]);
