@@ -302,6 +302,50 @@ bool Foam::beamLinearSolvers::blockLU::factorise()
 }
 
 
+void Foam::beamLinearSolvers::blockLU::substitute()
+{
+    const label n = diag_.size();
+
+    // Forward substitution with the unit lower factor (row i accumulated
+    // in a local array, which the compiler knows overlaps nothing)
+    scalar xi[6], y[6];
+    for (label i = 0; i < n; ++i)
+    {
+        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
+        for (label s = rowStart_[i]; s < diag_[i]; ++s)
+        {
+            denseBlocks::subtractProductVector
+            (
+                &values_[36*s], &x_[6*cols_[s]], xi
+            );
+        }
+        std::copy(xi, xi + 6, &x_[6*i]);
+    }
+
+    // Back substitution with the upper factor
+    for (label i = n - 1; i >= 0; --i)
+    {
+        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
+        for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
+        {
+            denseBlocks::subtractProductVector
+            (
+                &values_[36*s], &x_[6*cols_[s]], xi
+            );
+        }
+        for (int a = 0; a < 6; ++a)
+        {
+            y[a] = 0;
+            for (int b = 0; b < 6; ++b)
+            {
+                y[a] += pivotInverse_[36*i + 6*a + b]*xi[b];
+            }
+        }
+        std::copy(y, y + 6, &x_[6*i]);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
@@ -377,43 +421,7 @@ void Foam::beamLinearSolvers::blockLU::solveAgain
         }
     }
 
-    // Forward substitution with the unit lower factor (row i accumulated
-    // in a local array, which the compiler knows overlaps nothing)
-    scalar xi[6], y[6];
-    for (label i = 0; i < n; ++i)
-    {
-        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
-        for (label s = rowStart_[i]; s < diag_[i]; ++s)
-        {
-            denseBlocks::subtractProductVector
-            (
-                &values_[36*s], &x_[6*cols_[s]], xi
-            );
-        }
-        std::copy(xi, xi + 6, &x_[6*i]);
-    }
-
-    // Back substitution with the upper factor
-    for (label i = n - 1; i >= 0; --i)
-    {
-        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
-        for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
-        {
-            denseBlocks::subtractProductVector
-            (
-                &values_[36*s], &x_[6*cols_[s]], xi
-            );
-        }
-        for (int a = 0; a < 6; ++a)
-        {
-            y[a] = 0;
-            for (int b = 0; b < 6; ++b)
-            {
-                y[a] += pivotInverse_[36*i + 6*a + b]*xi[b];
-            }
-        }
-        std::copy(y, y + 6, &x_[6*i]);
-    }
+    substitute();
 
     dw.setSize(n);
     dpsi.setSize(n);

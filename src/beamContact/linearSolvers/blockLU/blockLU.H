@@ -108,8 +108,16 @@ class blockLU
         //- Copy the blocks of the system into the factor pattern
         void scatter(const beamSystem& system);
 
-        //- Factorise in place; false if a pivot block is singular
+        //- Factorise in place; false if a pivot block is singular.
+        //- Compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA; taken
+        //- where the processor has them), as is substitute(): the 6x6
+        //- block products are most of the time of a contact run
+        __attribute__((target_clones("arch=x86-64-v3", "default")))
         bool factorise();
+
+        //- Forward and back substitution of x_ with the factors
+        __attribute__((target_clones("arch=x86-64-v3", "default")))
+        void substitute();
 
 
 public:
