@@ -32,7 +32,14 @@ Description
       solutions must equal those of the same chains assembled into a
       fresh system that never had contact blocks;
     - two systems with the same number of blocks in different patterns,
-      solved in turn by the same solver objects.
+      solved in turn by the same solver objects;
+    - blockLU within a load step (no compact() between two systems): two
+      couplings (3, b+8), (4, b+9) close a cycle between the chains
+      whose elimination fills in one of its chords; each chord is added
+      in turn, and blockLU keeps its analysis where the chord is fill
+      (for at least one of them: analyses() unchanged) and analyses
+      again where it is not; after a compact() (a new step) a kept
+      pattern is analysed afresh.
 
     Checked at every system: the pattern (version changed exactly when
     the pattern did; the blocks of the old positions zero, or gone after
@@ -57,6 +64,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "contactSystemTestTools.H"
+#include "blockLU.H"
 
 #include <catch2/catch.hpp>
 
@@ -290,6 +298,66 @@ TEST_CASE
             solveAndCheck(sysB, solvers, dw, dpsi);
         }
     }
+}
+
+
+TEST_CASE
+(
+    "blockLU keeps its analysis for blocks inside its fill within a step",
+    "[linearSolver][contact]"
+)
+{
+    const List<labelPair> cycle
+    ({
+        labelPair(3, nChain + 8),
+        labelPair(4, nChain + 9)
+    });
+    const labelPair chords[2] =
+        {labelPair(3, nChain + 9), labelPair(4, nChain + 8)};
+
+    label kept = 0;
+    for (const labelPair& chord : chords)
+    {
+        INFO("chord " << text(List<labelPair>({chord})));
+        Random rnd(7);
+        beamSystem sys(2*nChain);
+        autoPtr<beamLinearSolver> solver(newSolver("blockLU"));
+        const beamLinearSolvers::blockLU& lu =
+            dynamic_cast<const beamLinearSolvers::blockLU&>(solver());
+
+        List<vector> dw, dpsi, dwF, dpsiF;
+        assemble(sys, rnd, cycle, true);
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        REQUIRE(lu.analyses() == 1);
+
+        // The same step: the chord is inserted, nothing compacted
+        List<labelPair> grown(cycle);
+        grown.append(chord);
+        const label version = sys.patternVersion();
+        assemble(sys, rnd, grown, false);
+        REQUIRE(sys.patternVersion() != version);
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        const bool keptHere = (lu.analyses() == 1);
+        kept += keptHere;
+        INFO((keptHere ? "analysis kept" : "analysed again"));
+
+        const scalar e = backwardError(sys, dw, dpsi);
+        INFO("backward error " << e);
+        CHECK(e < 1e-14);
+        REQUIRE(newSolver("blockLU")->solve(sys, dwF, dpsiF));
+        const scalar d = relativeDifference(dwF, dpsiF, dw, dpsi);
+        INFO("against a fresh solver: relative difference " << d);
+        CHECK(d < 1e-12);
+
+        // A new step with the same pattern: analysed afresh if it was
+        // kept, not again if it was analysed for it
+        const label before = lu.analyses();
+        assemble(sys, rnd, grown, true);
+        REQUIRE(solver->solve(sys, dw, dpsi));
+        CHECK(lu.analyses() == before + (keptHere ? 1 : 0));
+        CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+    }
+    CHECK(kept >= 1);
 }
 
 

@@ -28,7 +28,8 @@ Foam::beamSystem::beamSystem(const label nCells)
     blocks_(),
     rowBlocks_(nCells),
     used_(),
-    patternVersion_(++versions_)
+    patternVersion_(++versions_),
+    epoch_(++versions_)
 {}
 
 
@@ -51,6 +52,7 @@ void Foam::beamSystem::reset()
 
 void Foam::beamSystem::compact()
 {
+    epoch_ = ++versions_;
     label n = 0;
     forAll(blocks_, i)
     {

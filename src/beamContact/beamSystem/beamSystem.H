@@ -85,6 +85,9 @@ private:
         //- Pattern version: a new one from versions_ at every change
         label patternVersion_;
 
+        //- Epoch: a new one from versions_ at every compact()
+        label epoch_;
+
         //- Last version given to any system (versions are unique across
         //- systems, so a solver used with two systems cannot mix them up)
         static label versions_;
@@ -169,6 +172,14 @@ public:
         label patternVersion() const
         {
             return patternVersion_;
+        }
+
+        //- Epoch of the pattern: a new value at construction and at every
+        //- compact() (the start of every load step), unique across systems.
+        //- Within an epoch the pattern only grows
+        label epoch() const
+        {
+            return epoch_;
         }
 };
 

@@ -265,9 +265,9 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
     }
     else if (diverged_)
     {
-        os  << "Newton diverged at time " << time << ", iteration "
-            << iterations_ << " (|R| = " << residual_ << ", |phi| = "
-            << correction_ << ").";
+        os  << "Newton did not converge at time " << time
+            << ": it diverged at iteration " << iterations_ << " (|R| = "
+            << residual_ << ", |phi| = " << correction_ << ").";
     }
     else if (singular_)
     {

@@ -132,7 +132,8 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     }
 
     order_ = minimumDegree(cellCells);
-    labelList rank(n);
+    labelList& rank = rank_;
+    rank.setSize(n);
     forAll(order_, i)
     {
         rank[order_[i]] = i;
@@ -202,21 +203,7 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         }
     }
 
-    slotOfBlock_.setSize(pos.size());
-    forAll(pos, b)
-    {
-        const label i = rank[pos[b].first()];
-        const label j = rank[pos[b].second()];
-        slotOfBlock_[b] = label
-        (
-            std::lower_bound
-            (
-                cols_.begin() + rowStart_[i],
-                cols_.begin() + rowStart_[i + 1],
-                j
-            ) - cols_.begin()
-        );
-    }
+    mapBlocks(system);
 
     values_.setSize(36*cols_.size());
     pivotInverse_.setSize(36*n);
@@ -224,6 +211,9 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     slotOfColumn_ = -1;
     x_.setSize(6*n);
     analysedVersion_ = system.patternVersion();
+    analysedEpoch_ = system.epoch();
+    exact_ = true;
+    ++analyses_;
 
     if (debug)
     {
@@ -231,6 +221,55 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
             << " blocks of the system, " << cols_.size()
             << " blocks of the factors" << endl;
     }
+}
+
+
+bool Foam::beamLinearSolvers::blockLU::mapBlocks(const beamSystem& system)
+{
+    const UList<labelPair>& pos = system.positions();
+    slotOfBlock_.setSize(pos.size());
+    forAll(pos, b)
+    {
+        const label i = rank_[pos[b].first()];
+        const label j = rank_[pos[b].second()];
+        const label* first = cols_.cdata() + rowStart_[i];
+        const label* last = cols_.cdata() + rowStart_[i + 1];
+        const label* slot = std::lower_bound(first, last, j);
+        if (slot == last || *slot != j)
+        {
+            return false;
+        }
+        slotOfBlock_[b] = label(slot - cols_.cdata());
+    }
+    return true;
+}
+
+
+void Foam::beamLinearSolvers::blockLU::prepare(const beamSystem& system)
+{
+    const bool sameEpoch = (system.epoch() == analysedEpoch_);
+    if
+    (
+        diag_.size() != system.nCells()
+     || (!sameEpoch && !(exact_ && analysedVersion_ == system.patternVersion()))
+    )
+    {
+        analyse(system);
+    }
+    else if (analysedVersion_ != system.patternVersion())
+    {
+        // The same epoch: the pattern has grown since it was analysed
+        if (mapBlocks(system))
+        {
+            analysedVersion_ = system.patternVersion();
+            exact_ = false;
+        }
+        else
+        {
+            analyse(system);
+        }
+    }
+    analysedEpoch_ = system.epoch();
 }
 
 
@@ -352,7 +391,10 @@ Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
 :
     beamLinearSolver(),
     analysedVersion_(-1),
-    fellBack_(false)
+    analysedEpoch_(-1),
+    exact_(false),
+    fellBack_(false),
+    analyses_(0)
 {}
 
 
@@ -365,13 +407,7 @@ bool Foam::beamLinearSolvers::blockLU::solve
     List<vector>& dpsi
 )
 {
-    const label n = system.nCells();
-
-    if (analysedVersion_ != system.patternVersion() || diag_.size() != n)
-    {
-        analyse(system);
-    }
-
+    prepare(system);
     scatter(system);
     fellBack_ = false;
     if (!factorise())

@@ -63,11 +63,18 @@ class blockLU
 {
     // Private Data
 
-        //- Pattern version of the system the pattern was analysed for
+        //- Pattern version of the system the factor pattern is for
         label analysedVersion_;
 
-        //- Cell of each position in the elimination order
+        //- Epoch of the system when the pattern was last analysed, and
+        //- was it analysed for exactly the version it is used for?
+        label analysedEpoch_;
+        bool exact_;
+
+        //- Cell of each position in the elimination order, and the
+        //- position of each cell
         labelList order_;
+        labelList rank_;
 
         //- Factor pattern by block row (in elimination order): columns of
         //- row i are cols_[rowStart_[i] .. rowStart_[i+1]-1], ascending
@@ -99,11 +106,27 @@ class blockLU
         //- Was the last system solved by the fallback?
         bool fellBack_;
 
+        //- Number of analyses so far
+        label analyses_;
+
 
     // Private Member Functions
 
         //- Ordering and fill-in pattern of the factors
         void analyse(const beamSystem& system);
+
+        //- Map the blocks of the system into the factor pattern; false if
+        //- a block has no slot there
+        bool mapBlocks(const beamSystem& system);
+
+        //- Analyse unless the factor pattern can be kept: while the
+        //- version is the one it is for, or, within an epoch (a load
+        //- step), while every new block has a slot in it (the filled
+        //- pattern of the ordering holds the fill of any pattern inside
+        //- it). At a new epoch a pattern kept for another version is
+        //- analysed afresh, so the factorisation of a step depends only on
+        //- the system of the step (a restart reproduces it)
+        void prepare(const beamSystem& system);
 
         //- Copy the blocks of the system into the factor pattern
         void scatter(const beamSystem& system);
@@ -152,6 +175,12 @@ public:
             List<vector>& dw,
             List<vector>& dpsi
         );
+
+        //- Number of symbolic analyses so far
+        label analyses() const
+        {
+            return analyses_;
+        }
 };
 
 
