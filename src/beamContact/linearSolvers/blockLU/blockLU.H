@@ -35,6 +35,7 @@ Usage
 
 SourceFiles
     blockLU.C
+    blockLUAnalysis.C
     denseBlocks.H
 
 \*---------------------------------------------------------------------------*/

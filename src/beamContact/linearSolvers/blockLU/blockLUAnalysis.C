@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+Description
+    The symbolic part of blockLU: minimum-degree order, fill-in pattern,
+    the slot of each block of the system, and when an analysis is kept.
+
+\*---------------------------------------------------------------------------*/
+
+#include "blockLU.H"
+#include "labelList.H"
+#include "ListOps.H"
+
+#include <queue>
+#include <vector>
+#include <functional>
+#include <algorithm>
+#include <iterator>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Minimum-degree elimination order of a symmetric graph, on the explicit
+//- elimination graph (eliminating a node joins its neighbours to a
+//- clique). A chain of cells is eliminated from its ends without fill;
+//- crossing beams (contact blocks) are taken apart much like nested
+//- dissection instead of widening a band as Cuthill-McKee does
+Foam::labelList minimumDegree(const Foam::labelListList& adjacent)
+{
+    using Foam::label;
+    const label n = adjacent.size();
+    std::vector<std::vector<label>> graph(n);
+    typedef std::pair<label, label> entry;
+    std::priority_queue<entry, std::vector<entry>, std::greater<entry>> heap;
+    for (label i = 0; i < n; ++i)
+    {
+        graph[i].assign(adjacent[i].begin(), adjacent[i].end());
+        heap.push(entry(graph[i].size(), i));
+    }
+
+    Foam::labelList order(n);
+    std::vector<bool> eliminated(n, false);
+    std::vector<label> merged;
+    label next = 0;
+    while (next < n)
+    {
+        const entry top = heap.top();
+        heap.pop();
+        const label v = top.second;
+        if (eliminated[v] || top.first != label(graph[v].size()))
+        {
+            continue;
+        }
+        order[next++] = v;
+        eliminated[v] = true;
+
+        const std::vector<label> clique(std::move(graph[v]));
+        for (const label u : clique)
+        {
+            // Neighbours of u: its own and the clique, without u and v
+            merged.clear();
+            std::set_union
+            (
+                graph[u].begin(), graph[u].end(),
+                clique.begin(), clique.end(),
+                std::back_inserter(merged)
+            );
+            graph[u].clear();
+            for (const label w : merged)
+            {
+                if (w != u && w != v)
+                {
+                    graph[u].push_back(w);
+                }
+            }
+            heap.push(entry(graph[u].size(), u));
+        }
+    }
+    return order;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
+{
+    const label n = system.nCells();
+    const UList<labelPair>& pos = system.positions();
+
+    // Symmetrised block graph without the diagonal
+    labelListList cellCells(n);
+    {
+        List<DynamicList<label>> adjacent(n);
+        for (const labelPair& p : pos)
+        {
+            if (p.first() != p.second())
+            {
+                adjacent[p.first()].append(p.second());
+                adjacent[p.second()].append(p.first());
+            }
+        }
+        forAll(adjacent, c)
+        {
+            std::sort(adjacent[c].begin(), adjacent[c].end());
+            cellCells[c] = labelList
+            (
+                adjacent[c].begin(),
+                std::unique(adjacent[c].begin(), adjacent[c].end())
+            );
+        }
+    }
+
+    order_ = minimumDegree(cellCells);
+    labelList& rank = rank_;
+    rank.setSize(n);
+    forAll(order_, i)
+    {
+        rank[order_[i]] = i;
+    }
+
+    // Fill-in: row i of the factors holds the columns of row i of A and,
+    // for each column k < i of it (including fill), the columns > k of row
+    // k of U
+    List<labelList> rows(n);
+    labelList mark(n, -1);
+    for (label i = 0; i < n; ++i)
+    {
+        DynamicList<label> row;
+        std::priority_queue<label, std::vector<label>, std::greater<label>>
+            lower;
+
+        row.append(i);
+        mark[i] = i;
+        for (const label c : cellCells[order_[i]])
+        {
+            const label j = rank[c];
+            mark[j] = i;
+            row.append(j);
+            if (j < i)
+            {
+                lower.push(j);
+            }
+        }
+        while (!lower.empty())
+        {
+            const label k = lower.top();
+            lower.pop();
+            for (const label j : rows[k])
+            {
+                if (j > k && mark[j] != i)
+                {
+                    mark[j] = i;
+                    row.append(j);
+                    if (j < i)
+                    {
+                        lower.push(j);
+                    }
+                }
+            }
+        }
+        std::sort(row.begin(), row.end());
+        rows[i].transfer(row);
+    }
+
+    rowStart_.setSize(n + 1);
+    diag_.setSize(n);
+    rowStart_[0] = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        rowStart_[i + 1] = rowStart_[i] + rows[i].size();
+    }
+    cols_.setSize(rowStart_[n]);
+    for (label i = 0; i < n; ++i)
+    {
+        forAll(rows[i], k)
+        {
+            cols_[rowStart_[i] + k] = rows[i][k];
+            if (rows[i][k] == i)
+            {
+                diag_[i] = rowStart_[i] + k;
+            }
+        }
+    }
+
+    mapBlocks(system);
+
+    values_.setSize(36*cols_.size());
+    pivotInverse_.setSize(36*n);
+    slotOfColumn_.setSize(n);
+    slotOfColumn_ = -1;
+    x_.setSize(6*n);
+    analysedVersion_ = system.patternVersion();
+    analysedEpoch_ = system.epoch();
+    exact_ = true;
+    ++analyses_;
+
+    if (debug)
+    {
+        Info<< type() << ": " << n << " block rows, " << pos.size()
+            << " blocks of the system, " << cols_.size()
+            << " blocks of the factors" << endl;
+    }
+}
+
+
+bool Foam::beamLinearSolvers::blockLU::mapBlocks(const beamSystem& system)
+{
+    const UList<labelPair>& pos = system.positions();
+    slotOfBlock_.setSize(pos.size());
+    forAll(pos, b)
+    {
+        const label i = rank_[pos[b].first()];
+        const label j = rank_[pos[b].second()];
+        const label* first = cols_.cdata() + rowStart_[i];
+        const label* last = cols_.cdata() + rowStart_[i + 1];
+        const label* slot = std::lower_bound(first, last, j);
+        if (slot == last || *slot != j)
+        {
+            return false;
+        }
+        slotOfBlock_[b] = label(slot - cols_.cdata());
+    }
+    return true;
+}
+
+
+void Foam::beamLinearSolvers::blockLU::prepare(const beamSystem& system)
+{
+    const bool sameEpoch = (system.epoch() == analysedEpoch_);
+    if
+    (
+        diag_.size() != system.nCells()
+     || (!sameEpoch && !(exact_ && analysedVersion_ == system.patternVersion()))
+    )
+    {
+        analyse(system);
+    }
+    else if (analysedVersion_ != system.patternVersion())
+    {
+        // The same epoch: the pattern has grown since it was analysed
+        if (mapBlocks(system))
+        {
+            analysedVersion_ = system.patternVersion();
+            exact_ = false;
+        }
+        else
+        {
+            analyse(system);
+        }
+    }
+    analysedEpoch_ = system.epoch();
+}
+
+
+
+// ************************************************************************* //
