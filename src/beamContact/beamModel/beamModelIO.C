@@ -15,6 +15,18 @@ License
 #include "postProcessingFile.H"
 #include "pointIOField.H"
 #include "StringStream.H"
+#include "charconvNumPut.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace
+{
+    // Every stream opened once this library is loaded writes its numbers
+    // with to_chars: the characters of printf, about four times faster
+    // (charconvNumPut.H); output is most of the time of many runs
+    const bool charconvNumPutInstalled = (Foam::useCharconvNumPut(), true);
+}
+
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 

@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+Description
+    Faster writing of floating-point numbers, the same characters.
+
+    OpenFOAM writes a scalar with the stream's precision in the general
+    format (std::ostream << double, i.e. printf "%.*g"), which glibc does
+    with multi-precision arithmetic: about half a microsecond a number,
+    most of the writing time of a run (fields, points, restart state,
+    postProcessing tables). useCharconvNumPut() puts into the global
+    locale a std::num_put facet that writes such numbers with std::to_chars
+    (C++17, the Ryu algorithm of libstdc++), which the standard defines to
+    give the characters of printf: about four times faster. Any other
+    number format (fixed, scientific, showpoint, showpos, uppercase, a
+    field width, a decimal point other than '.') is left to the standard
+    facet. Streams opened afterwards use it.
+
+    This library is compiled as C++17 and includes no OpenFOAM header (v1912
+    is C++11); its interface is these two functions.
+
+SourceFiles
+    charconvNumPut.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef charconvNumPut_H
+#define charconvNumPut_H
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Put the to_chars num_put facet into the global locale (once; later
+//- calls do nothing)
+void useCharconvNumPut();
+
+//- Does the global locale write numbers with it?
+bool charconvNumPutInUse();
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
