@@ -139,6 +139,10 @@ public:
         //- Position, derivatives and node weights at s (in [0, L])
         void evaluate(const scalar s, point& pt) const;
 
+        //- Position and derivatives only (pt.first, size, N, dN are left
+        //- as they are), for the iterations of a closest-point search
+        void geometry(const scalar s, point& pt) const;
+
         //- Bounding box of segment k (the hull of its Bezier points)
         boundBox segmentBox(const label k) const;
 };

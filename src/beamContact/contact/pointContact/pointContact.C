@@ -55,15 +55,15 @@ bool Foam::pointContact::closestPoints
 
     if (holdA)
     {
-        A.evaluate(s, a);
+        A.geometry(s, a);
     }
     for (label iter = 0; iter < 40; ++iter)
     {
         if (!holdA)
         {
-            A.evaluate(s, a);
+            A.geometry(s, a);
         }
-        B.evaluate(u, b);
+        B.geometry(u, b);
         const vector D(a.r - b.r);
         const scalar q1 = D & a.dr, q2 = D & b.dr;
         closestPointMatrix(a, b, H);

@@ -32,7 +32,12 @@ namespace beamLinearSolvers
 
 void Foam::beamLinearSolvers::blockLU::scatter(const beamSystem& system)
 {
-    values_ = 0;
+    // Each block of the system has a slot of its own; the other slots
+    // are fill, zero before the factorisation
+    for (const label s : fillSlots_)
+    {
+        std::fill(&values_[36*s], &values_[36*s] + 36, scalar(0));
+    }
     const UList<beamSystem::block>& blocks = system.blocks();
     forAll(blocks, b)
     {
@@ -42,10 +47,10 @@ void Foam::beamLinearSolvers::blockLU::scatter(const beamSystem& system)
         {
             for (int j = 0; j < 3; ++j)
             {
-                v[6*i + j] += B.nw.component(3*i + j);
-                v[6*i + 3 + j] += B.npsi.component(3*i + j);
-                v[6*(3 + i) + j] += B.mw.component(3*i + j);
-                v[6*(3 + i) + 3 + j] += B.mpsi.component(3*i + j);
+                v[6*i + j] = B.nw.component(3*i + j);
+                v[6*i + 3 + j] = B.npsi.component(3*i + j);
+                v[6*(3 + i) + j] = B.mw.component(3*i + j);
+                v[6*(3 + i) + 3 + j] = B.mpsi.component(3*i + j);
             }
         }
     }

@@ -85,8 +85,10 @@ class blockLU
         //- Slot of the diagonal block of each row
         labelList diag_;
 
-        //- Slot of each block of the beamSystem
+        //- Slot of each block of the beamSystem (each its own), and the
+        //- slots of no block (fill)
         labelList slotOfBlock_;
+        DynamicList<label> fillSlots_;
 
         //- Factor values, 36 per slot (row-major 6x6); a DynamicList, so
         //- that a re-analysis (contact blocks that moved) keeps its memory

@@ -232,6 +232,23 @@ bool Foam::beamLinearSolvers::blockLU::mapBlocks(const beamSystem& system)
         }
         slotOfBlock_[b] = label(slot - cols_.cdata());
     }
+
+    labelList used(slotOfBlock_);
+    std::sort(used.begin(), used.end());
+    fillSlots_.clear();
+    label next = 0;
+    for (const label s : used)
+    {
+        while (next < s)
+        {
+            fillSlots_.append(next++);
+        }
+        next = s + 1;
+    }
+    while (next < cols_.size())
+    {
+        fillSlots_.append(next++);
+    }
     return true;
 }
 
