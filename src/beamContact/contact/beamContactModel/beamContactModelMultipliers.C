@@ -31,6 +31,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "beamContactModel.H"
+#include "gmres.H"
 
 #include <cmath>
 
@@ -147,94 +148,26 @@ bool Foam::beamContactModel::multiplierCorrection
         step[j] = L.penalty();
         target = min(target, 0.1*L.gapTolerance());
     }
-    const scalar beta = ::sqrt(sumSqr(g));
-    if (!(beta > target))
-    {
-        return std::isfinite(beta);
-    }
 
-    // GMRES on (S P) z = -g, dlambda = P z, with modified Gram-Schmidt and
-    // Givens rotations
-    const label m = min(n, label(60));
-    List<scalarField> V(m + 1);
-    List<scalarList> H(m, scalarList(m + 1, scalar(0)));
-    scalarList cs(m, scalar(0)), sn(m, scalar(0)), e(m + 1, scalar(0));
-    V[0] = -g/beta;
-    e[0] = beta;
-
+    // GMRES on (S P) z = -g, dlambda = P z; each product one substitution
     multiplierStencil stencil;
     multiplierStencils(due, stencil);
     List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
-    scalarField w;
-    label k = 0;
-    for (; k < m; ++k)
+    const auto SP = [&](const scalarField& v, scalarField& w)
     {
-        // w = S P V_k
         Rn = Zero;
         Rm = Zero;
-        multiplierForces(stencil, step*V[k], Rn, Rm);
+        multiplierForces(stencil, step*v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
         gapChanges(stencil, dw, dpsi, w);
-
-        scalarList& h = H[k];
-        for (label i = 0; i <= k; ++i)
-        {
-            h[i] = sum(w*V[i]);
-            w -= h[i]*V[i];
-        }
-        h[k + 1] = ::sqrt(sumSqr(w));
-        if (!std::isfinite(h[k + 1]))
-        {
-            return false;
-        }
-        const bool breakdown = !(h[k + 1] > 0);
-        if (!breakdown)
-        {
-            V[k + 1] = w/h[k + 1];
-        }
-
-        // Rotate the new column, then zero its subdiagonal entry
-        for (label i = 0; i < k; ++i)
-        {
-            const scalar t = cs[i]*h[i] + sn[i]*h[i + 1];
-            h[i + 1] = -sn[i]*h[i] + cs[i]*h[i + 1];
-            h[i] = t;
-        }
-        const scalar r = ::sqrt(sqr(h[k]) + sqr(h[k + 1]));
-        if (!(r > 0))
-        {
-            return false;
-        }
-        cs[k] = h[k]/r;
-        sn[k] = h[k + 1]/r;
-        h[k] = r;
-        h[k + 1] = 0;
-        e[k + 1] = -sn[k]*e[k];
-        e[k] = cs[k]*e[k];
-
-        if (mag(e[k + 1]) <= target || breakdown)
-        {
-            ++k;
-            break;
-        }
-    }
-
-    // z = sum_i y_i V_i with H y = e (upper triangular)
-    scalarList y(k, scalar(0));
-    for (label i = k - 1; i >= 0; --i)
+    };
+    scalarField z;
+    label iterations = 0;
+    if (!gmres(SP, -g, target, label(60), z, iterations))
     {
-        scalar t = e[i];
-        for (label j = i + 1; j < k; ++j)
-        {
-            t -= H[j][i]*y[j];
-        }
-        y[i] = t/H[i][i];
+        return false;
     }
-    for (label i = 0; i < k; ++i)
-    {
-        dLambda += y[i]*V[i];
-    }
-    dLambda *= step;
+    dLambda = step*z;
     return std::isfinite(sum(mag(dLambda)));
 }
 
