@@ -89,47 +89,61 @@ Foam::label Foam::hermiteCentreline::cell(const scalar s, scalar& xi) const
 }
 
 
-void Foam::hermiteCentreline::geometry(const scalar s, point& pt) const
+void Foam::hermiteCentreline::basisAt(const scalar s, basis& b) const
 {
     const label k = segment(s);
     const scalar D = s_[k + 1] - s_[k];
     const scalar t = (s - s_[k])/D;
     const scalar t2 = t*t;
     const scalar t3 = t2*t;
+    b.k = k;
+    b.D = D;
 
     // Hermite basis (h00, h10, h01, h11) and its s-derivatives
-    const scalar h00 = 2*t3 - 3*t2 + 1, h10 = t3 - 2*t2 + t;
-    const scalar h01 = -2*t3 + 3*t2, h11 = t3 - t2;
-    const scalar d00 = (6*t2 - 6*t)/D, d10 = (3*t2 - 4*t + 1)/D;
-    const scalar d01 = (-6*t2 + 6*t)/D, d11 = (3*t2 - 2*t)/D;
-    const scalar e00 = (12*t - 6)/(D*D), e10 = (6*t - 4)/(D*D);
-    const scalar e01 = (-12*t + 6)/(D*D), e11 = (6*t - 2)/(D*D);
+    b.h = {2*t3 - 3*t2 + 1, t3 - 2*t2 + t, -2*t3 + 3*t2, t3 - t2};
+    b.d =
+    {
+        (6*t2 - 6*t)/D, (3*t2 - 4*t + 1)/D,
+        (-6*t2 + 6*t)/D, (3*t2 - 2*t)/D
+    };
+    b.e =
+    {
+        (12*t - 6)/(D*D), (6*t - 4)/(D*D),
+        (-12*t + 6)/(D*D), (6*t - 2)/(D*D)
+    };
+}
 
-    pt.r = h00*p_[k] + h01*p_[k + 1] + D*(h10*m_[k] + h11*m_[k + 1]);
-    pt.dr = d00*p_[k] + d01*p_[k + 1] + D*(d10*m_[k] + d11*m_[k + 1]);
-    pt.ddr = e00*p_[k] + e01*p_[k + 1] + D*(e10*m_[k] + e11*m_[k + 1]);
+
+void Foam::hermiteCentreline::position(const basis& b, point& pt) const
+{
+    const label k = b.k;
+    const scalar D = b.D;
+    pt.r =
+        b.h[0]*p_[k] + b.h[2]*p_[k + 1] + D*(b.h[1]*m_[k] + b.h[3]*m_[k + 1]);
+    pt.dr =
+        b.d[0]*p_[k] + b.d[2]*p_[k + 1] + D*(b.d[1]*m_[k] + b.d[3]*m_[k + 1]);
+    pt.ddr =
+        b.e[0]*p_[k] + b.e[2]*p_[k + 1] + D*(b.e[1]*m_[k] + b.e[3]*m_[k + 1]);
+}
+
+
+void Foam::hermiteCentreline::geometry(const scalar s, point& pt) const
+{
+    basis b;
+    basisAt(s, b);
+    position(b, pt);
 }
 
 
 void Foam::hermiteCentreline::evaluate(const scalar s, point& pt) const
 {
-    const label k = segment(s);
-    const scalar D = s_[k + 1] - s_[k];
-    const scalar t = (s - s_[k])/D;
-    const scalar t2 = t*t;
-    const scalar t3 = t2*t;
-
-    // Hermite basis (h00, h10, h01, h11) and its s-derivatives
-    const scalar h00 = 2*t3 - 3*t2 + 1, h10 = t3 - 2*t2 + t;
-    const scalar h01 = -2*t3 + 3*t2, h11 = t3 - t2;
-    const scalar d00 = (6*t2 - 6*t)/D, d10 = (3*t2 - 4*t + 1)/D;
-    const scalar d01 = (-6*t2 + 6*t)/D, d11 = (3*t2 - 2*t)/D;
-    const scalar e00 = (12*t - 6)/(D*D), e10 = (6*t - 4)/(D*D);
-    const scalar e01 = (-12*t + 6)/(D*D), e11 = (6*t - 2)/(D*D);
-
-    pt.r = h00*p_[k] + h01*p_[k + 1] + D*(h10*m_[k] + h11*m_[k + 1]);
-    pt.dr = d00*p_[k] + d01*p_[k + 1] + D*(d10*m_[k] + d11*m_[k + 1]);
-    pt.ddr = e00*p_[k] + e01*p_[k + 1] + D*(e10*m_[k] + e11*m_[k + 1]);
+    basis b;
+    basisAt(s, b);
+    position(b, pt);
+    const label k = b.k;
+    const scalar D = b.D;
+    const scalar h00 = b.h[0], h10 = b.h[1], h01 = b.h[2], h11 = b.h[3];
+    const scalar d00 = b.d[0], d10 = b.d[1], d01 = b.d[2], d11 = b.d[3];
 
     // Node weights: the nodes k, k+1 and the stencils of m_k, m_(k+1)
     const label first =

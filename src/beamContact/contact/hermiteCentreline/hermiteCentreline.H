@@ -94,6 +94,23 @@ private:
         vectorField m_;
 
 
+    // Private Member Functions
+
+        //- Segment, its parameter length and the Hermite basis (h00, h10,
+        //- h01, h11) at a point with its first and second s-derivatives
+        struct basis
+        {
+            label k;
+            scalar D;
+            FixedList<scalar, 4> h, d, e;
+        };
+
+        void basisAt(const scalar s, basis& b) const;
+
+        //- Position and derivatives from the basis
+        void position(const basis& b, point& pt) const;
+
+
 public:
 
     // Constructors
