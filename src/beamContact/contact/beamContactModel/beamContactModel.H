@@ -134,6 +134,7 @@ SourceFiles
 #include "beamContactLaw.H"
 #include "hermiteCentreline.H"
 #include "pointContact.H"
+#include "multiplierStencil.H"
 #include "OFstream.H"
 #include "Time.H"
 #include "clockTime.H"
@@ -286,45 +287,12 @@ private:
             FixedList<vector, pointContact::maxNodes>& arm
         ) const;
 
-        //- Nested update: what a set of contacts needs for the products
-        //- with dg/dlambda, built once per GMRES solve (which takes tens of
-        //- products): per contact j the forced cells with the force and
-        //- moment of a unit multiplier (entries force[j] .. force[j+1]-1)
-        //- and the cells of its nodes with the gap gradient with respect
-        //- to their corrections (entries gap[j] .. gap[j+1]-1)
-        struct multiplierStencil
-        {
-            labelList force, gap;
-            DynamicList<label> forceCell, gapCell;
-            DynamicList<vector> Fn, Mn, Gw, Gpsi;
-        };
-
-        //- Nested update: the stencil of the contacts due
+        //- Nested update: the multiplier stencil of the contacts due
         void multiplierStencils
         (
             const labelUList& due,
             multiplierStencil& S
         ) const;
-
-        //- Nested update: the residual of the forces v_j (per unit of the
-        //- multiplier) of the contacts of a stencil
-        static void multiplierForces
-        (
-            const multiplierStencil& S,
-            const scalarUList& v,
-            List<vector>& Rn,
-            List<vector>& Rm
-        );
-
-        //- Nested update: the linearised gap changes of the contacts of a
-        //- stencil for the corrections (dw, dpsi)
-        static void gapChanges
-        (
-            const multiplierStencil& S,
-            const UList<vector>& dw,
-            const UList<vector>& dpsi,
-            scalarField& dg
-        );
 
         //- Nested update: the multiplier changes that close the gaps g of
         //- the pairs due to first order (GMRES on dg/dlambda, each product

@@ -46,80 +46,25 @@ void Foam::beamContactModel::multiplierStencils
     FixedList<label, pointContact::maxNodes> cell, end;
     FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
     FixedList<vector, pointContact::maxNodes> arm, dgdp;
-    S.force.setSize(due.size() + 1);
-    S.gap.setSize(due.size() + 1);
-    S.forceCell.clear();
-    S.gapCell.clear();
-    S.Fn.clear();
-    S.Mn.clear();
-    S.Gw.clear();
-    S.Gpsi.clear();
-    forAll(due, j)
+    S.clear();
+    for (const label i : due)
     {
-        const label i = due[j];
         const pointContact& k = kernels_[i];
         const scalar LC =
             pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
         nodeMaps(i, cell, end, Pw, Ppsi, arm);
         k.gapGradient(dgdp);
 
-        S.force[j] = S.forceCell.size();
+        S.beginContact();
         for (label n = 0; n < nForcedNodes(i); ++n)
         {
             const vector Fn((LC*k.W[n])*k.d);
-            S.forceCell.append(cell[n]);
-            S.Fn.append(Fn);
-            S.Mn.append(arm[n] ^ Fn);
+            S.addForce(cell[n], Fn, arm[n] ^ Fn);
         }
-        S.gap[j] = S.gapCell.size();
         for (label n = 0; n < k.nNodes; ++n)
         {
             // dg = dgdp . (Pw dw + Ppsi dpsi)
-            S.gapCell.append(cell[n]);
-            S.Gw.append(dgdp[n] & Pw[n]);
-            S.Gpsi.append(dgdp[n] & Ppsi[n]);
-        }
-    }
-    S.force[due.size()] = S.forceCell.size();
-    S.gap[due.size()] = S.gapCell.size();
-}
-
-
-void Foam::beamContactModel::multiplierForces
-(
-    const multiplierStencil& S,
-    const scalarUList& v,
-    List<vector>& Rn,
-    List<vector>& Rm
-)
-{
-    forAll(v, j)
-    {
-        for (label e = S.force[j]; e < S.force[j + 1]; ++e)
-        {
-            Rn[S.forceCell[e]] += v[j]*S.Fn[e];
-            Rm[S.forceCell[e]] += v[j]*S.Mn[e];
-        }
-    }
-}
-
-
-void Foam::beamContactModel::gapChanges
-(
-    const multiplierStencil& S,
-    const UList<vector>& dw,
-    const UList<vector>& dpsi,
-    scalarField& dg
-)
-{
-    dg.setSize(S.gap.size() - 1);
-    forAll(dg, j)
-    {
-        dg[j] = 0;
-        for (label e = S.gap[j]; e < S.gap[j + 1]; ++e)
-        {
-            const label c = S.gapCell[e];
-            dg[j] += (S.Gw[e] & dw[c]) + (S.Gpsi[e] & dpsi[c]);
+            S.addGap(cell[n], dgdp[n] & Pw[n], dgdp[n] & Ppsi[n]);
         }
     }
 }
@@ -157,9 +102,9 @@ bool Foam::beamContactModel::multiplierCorrection
     {
         Rn = Zero;
         Rm = Zero;
-        multiplierForces(stencil, step*v, Rn, Rm);
+        stencil.forces(step*v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
-        gapChanges(stencil, dw, dpsi, w);
+        stencil.gapChanges(dw, dpsi, w);
     };
     scalarField z;
     label iterations = 0;
@@ -329,10 +274,10 @@ bool Foam::beamContactModel::updateMultipliersNested
         Rn = Zero;
         Rm = Zero;
         multiplierStencils(released, stencil);
-        multiplierForces(stencil, v, Rn, Rm);
+        stencil.forces(v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
         multiplierStencils(set, stencil);
-        gapChanges(stencil, dw, dpsi, dgReleased);
+        stencil.gapChanges(dw, dpsi, dgReleased);
     }
     for (const label i : released)
     {

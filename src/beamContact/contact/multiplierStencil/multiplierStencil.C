@@ -1,0 +1,104 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "multiplierStencil.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::multiplierStencil::clear()
+{
+    force_.clear();
+    gap_.clear();
+    forceCell_.clear();
+    Fn_.clear();
+    Mn_.clear();
+    gapCell_.clear();
+    Gw_.clear();
+    Gpsi_.clear();
+}
+
+
+void Foam::multiplierStencil::beginContact()
+{
+    force_.append(forceCell_.size());
+    gap_.append(gapCell_.size());
+}
+
+
+void Foam::multiplierStencil::addForce
+(
+    const label cell,
+    const vector& Fn,
+    const vector& Mn
+)
+{
+    forceCell_.append(cell);
+    Fn_.append(Fn);
+    Mn_.append(Mn);
+}
+
+
+void Foam::multiplierStencil::addGap
+(
+    const label cell,
+    const vector& Gw,
+    const vector& Gpsi
+)
+{
+    gapCell_.append(cell);
+    Gw_.append(Gw);
+    Gpsi_.append(Gpsi);
+}
+
+
+void Foam::multiplierStencil::forces
+(
+    const scalarUList& v,
+    List<vector>& Rn,
+    List<vector>& Rm
+) const
+{
+    forAll(v, j)
+    {
+        const label end =
+            (j + 1 < size()) ? force_[j + 1] : forceCell_.size();
+        for (label e = force_[j]; e < end; ++e)
+        {
+            Rn[forceCell_[e]] += v[j]*Fn_[e];
+            Rm[forceCell_[e]] += v[j]*Mn_[e];
+        }
+    }
+}
+
+
+void Foam::multiplierStencil::gapChanges
+(
+    const UList<vector>& dw,
+    const UList<vector>& dpsi,
+    scalarField& dg
+) const
+{
+    dg.setSize(size());
+    forAll(dg, j)
+    {
+        const label end = (j + 1 < size()) ? gap_[j + 1] : gapCell_.size();
+        dg[j] = 0;
+        for (label e = gap_[j]; e < end; ++e)
+        {
+            const label c = gapCell_[e];
+            dg[j] += (Gw_[e] & dw[c]) + (Gpsi_[e] & dpsi[c]);
+        }
+    }
+}
+
+
+// ************************************************************************* //
