@@ -295,12 +295,13 @@ private:
         ) const;
 
         //- Nested update: the multiplier changes that close the gaps g of
-        //- the pairs due to first order (GMRES on dg/dlambda, each product
-        //- a substitution with the factorised tangent); false if GMRES
-        //- broke down
+        //- the pairs due (of the given stencil) to first order (GMRES on
+        //- dg/dlambda, each product a substitution with the factorised
+        //- tangent); false if GMRES broke down
         bool multiplierCorrection
         (
             const labelUList& due,
+            const multiplierStencil& stencil,
             const scalarField& g,
             beamLinearSolver& solver,
             scalarField& dLambda

@@ -55,7 +55,6 @@ void Foam::beamContactModel::multiplierStencils
         nodeMaps(i, cell, end, Pw, Ppsi, arm);
         k.gapGradient(dgdp);
 
-        S.beginContact();
         for (label n = 0; n < nForcedNodes(i); ++n)
         {
             const vector Fn((LC*k.W[n])*k.d);
@@ -66,6 +65,7 @@ void Foam::beamContactModel::multiplierStencils
             // dg = dgdp . (Pw dw + Ppsi dpsi)
             S.addGap(cell[n], dgdp[n] & Pw[n], dgdp[n] & Ppsi[n]);
         }
+        S.endContact();
     }
 }
 
@@ -73,6 +73,7 @@ void Foam::beamContactModel::multiplierStencils
 bool Foam::beamContactModel::multiplierCorrection
 (
     const labelUList& due,
+    const multiplierStencil& stencil,
     const scalarField& g,
     beamLinearSolver& solver,
     scalarField& dLambda
@@ -80,7 +81,6 @@ bool Foam::beamContactModel::multiplierCorrection
 {
     const label n = due.size();
     dLambda.setSize(n);
-    dLambda = 0;
 
     // Preconditioner (the Eq. 35 step) and the residual to reach: a tenth
     // of the smallest gap tolerance (the linearisation error of the
@@ -95,8 +95,6 @@ bool Foam::beamContactModel::multiplierCorrection
     }
 
     // GMRES on (S P) z = -g, dlambda = P z; each product one substitution
-    multiplierStencil stencil;
-    multiplierStencils(due, stencil);
     List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
     const auto SP = [&](const scalarField& v, scalarField& w)
     {
@@ -227,6 +225,8 @@ bool Foam::beamContactModel::updateMultipliersNested
     labelList set(due);
     DynamicList<label> released;
     scalarField dgReleased(set.size(), 0);
+    multiplierStencil stencil, releasedStencil;
+    multiplierStencils(set, stencil);
     List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
     for (label pass = 0; pass < 10; ++pass)
     {
@@ -235,7 +235,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         {
             g[j] = kernels_[set[j]].gap + dgReleased[j];
         }
-        if (!multiplierCorrection(set, g, solver, dLambda))
+        if (!multiplierCorrection(set, stencil, g, solver, dLambda))
         {
             // Eq. 35 if GMRES broke down
             forAll(set, j)
@@ -263,6 +263,7 @@ bool Foam::beamContactModel::updateMultipliersNested
             break;
         }
         set = kept;
+        multiplierStencils(set, stencil);
 
         // Gap change of the kept contacts from the released multipliers
         scalarField v(released.size());
@@ -270,13 +271,11 @@ bool Foam::beamContactModel::updateMultipliersNested
         {
             v[j] = -pairs_[released[j]].lambda;
         }
-        multiplierStencil stencil;
         Rn = Zero;
         Rm = Zero;
-        multiplierStencils(released, stencil);
-        stencil.forces(v, Rn, Rm);
+        multiplierStencils(released, releasedStencil);
+        releasedStencil.forces(v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
-        multiplierStencils(set, stencil);
         stencil.gapChanges(dw, dpsi, dgReleased);
     }
     for (const label i : released)

@@ -12,12 +12,22 @@ License
 
 #include "multiplierStencil.H"
 
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::multiplierStencil::multiplierStencil()
+{
+    clear();
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::multiplierStencil::clear()
 {
     force_.clear();
     gap_.clear();
+    force_.append(0);
+    gap_.append(0);
     forceCell_.clear();
     Fn_.clear();
     Mn_.clear();
@@ -27,7 +37,7 @@ void Foam::multiplierStencil::clear()
 }
 
 
-void Foam::multiplierStencil::beginContact()
+void Foam::multiplierStencil::endContact()
 {
     force_.append(forceCell_.size());
     gap_.append(gapCell_.size());
@@ -69,9 +79,7 @@ void Foam::multiplierStencil::forces
 {
     forAll(v, j)
     {
-        const label end =
-            (j + 1 < size()) ? force_[j + 1] : forceCell_.size();
-        for (label e = force_[j]; e < end; ++e)
+        for (label e = force_[j]; e < force_[j + 1]; ++e)
         {
             Rn[forceCell_[e]] += v[j]*Fn_[e];
             Rm[forceCell_[e]] += v[j]*Mn_[e];
@@ -90,9 +98,8 @@ void Foam::multiplierStencil::gapChanges
     dg.setSize(size());
     forAll(dg, j)
     {
-        const label end = (j + 1 < size()) ? gap_[j + 1] : gapCell_.size();
         dg[j] = 0;
-        for (label e = gap_[j]; e < end; ++e)
+        for (label e = gap_[j]; e < gap_[j + 1]; ++e)
         {
             const label c = gapCell_[e];
             dg[j] += (Gw_[e] & dw[c]) + (Gpsi_[e] & dpsi[c]);

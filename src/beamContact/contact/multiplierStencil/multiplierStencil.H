@@ -46,7 +46,7 @@ class multiplierStencil
     // Private Data
 
         //- Entries of contact j: force_[j] .. force_[j+1]-1 and gap_[j] ..
-        //- gap_[j+1]-1
+        //- gap_[j+1]-1 (both start with 0)
         DynamicList<label> force_, gap_;
 
         //- Forced cells, force and moment of a unit multiplier
@@ -60,13 +60,16 @@ class multiplierStencil
 
 public:
 
+    // Constructors
+
+        //- Construct empty
+        multiplierStencil();
+
+
     // Member Functions
 
         //- Remove all contacts
         void clear();
-
-        //- Begin the entries of the next contact
-        void beginContact();
 
         //- Contact being built: a force Fn with moment Mn on a cell
         void addForce(const label cell, const vector& Fn, const vector& Mn);
@@ -74,10 +77,13 @@ public:
         //- Contact being built: dg = Gw . dw + Gpsi . dpsi of a cell
         void addGap(const label cell, const vector& Gw, const vector& Gpsi);
 
+        //- End the entries of the contact being built
+        void endContact();
+
         //- Number of contacts
         label size() const
         {
-            return force_.size();
+            return force_.size() - 1;
         }
 
         //- Add to the residual (Rn, Rm) the forces of multipliers v
