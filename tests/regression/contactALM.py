@@ -9,11 +9,15 @@ ends to w_y = -0.12 m at t = 6 and back to 0 at t = 12, 120 steps.
   at every converged step with an active contact (the paper's band), and
   the force at t = 12 below 1e-6 of its peak.
 - Nested: each Newton solve after a multiplier update keeps Newton's
-  quadratic convergence: it brings |R| down by at least 1e-6 (from the
-  jump of the update to the tolerance) in at most 4 iterations, where the
-  linear rate of the update inside Newton takes hundreds of iterations per
-  step (printed). (The first solve of a step is the penalty solve whose
-  quadratic convergence perpendicularBeams.py checks.)
+  quadratic convergence: it reaches the round-off floor (its last |R|
+  within 10 times the smallest |R| of the step, about 2e-7 N) in at most 4
+  iterations, where the linear rate of the update inside Newton takes
+  hundreds of iterations per step (printed). The update moves the beams
+  by their linear response to it: measured 2026-12-20, the median |R| at
+  the start of such a solve is 8.7 N with that predictor and 54 N without,
+  and the Newton iterations per step 8.4 and 10.3 (printed).
+  (The first solve of a step is the penalty solve whose quadratic
+  convergence perpendicularBeams.py checks.)
 - The plain linear penalty 5e4 N/m on the same path stops with the
   pass-through error (exit 1), at t = 1 where the penetration exceeds the
   radius (the paper: passes through after t = 1.5, where the centrelines
@@ -77,18 +81,23 @@ for update in ("nested", "insideNewton"):
         straight = case
         # Solves after a multiplier update: split a step's iterations
         # where |R| jumps up
-        lengths, drops = [], []
+        lengths, floors, firsts = [], [], []
         for step in bc.newton_steps(os.path.join(case, "log.beamContactFoam")):
             r = [R for R, _, _ in step]
             starts = [i for i in range(1, len(r)) if r[i] > 10*r[i - 1]]
             for a, b in zip(starts, starts[1:] + [len(r)]):
                 lengths.append(b - a)
-                drops.append(r[b - 1]/r[a])
-        check(len(lengths) > 60 and max(lengths) <= 4 and max(drops) < 1e-6,
-              "nested: each Newton solve after a multiplier update converges"
-              " in at most 4 iterations: %d solves, at most %d iterations,"
-              " |R| falls by %.1e or more (limits 4, 1e-6)"
-              % (len(lengths), max(lengths), max(drops)))
+                floors.append(r[b - 1]/min(r))
+                firsts.append(r[a])
+        firsts.sort()
+        print("nested: |R| at the start of a solve after an update: median"
+              " %.2g N, largest %.2g N" % (firsts[len(firsts)//2], firsts[-1]))
+        check(len(lengths) > 60 and max(lengths) <= 4 and max(floors) <= 10,
+              "nested: each Newton solve after a multiplier update reaches"
+              " the round-off floor in at most 4 iterations: %d solves, at"
+              " most %d iterations, last |R| at most %.2g times the step's"
+              " smallest (limits 4, 10)"
+              % (len(lengths), max(lengths), max(floors)))
 
 # Plain penalty: pass-through
 case = prepare("contactALM_penalty", "linearPenalty")

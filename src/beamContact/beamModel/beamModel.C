@@ -272,12 +272,24 @@ Foam::beamSystem& Foam::beamModel::assemble
 
 bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
 {
-    return
-        contact_.valid()
-     && (
-            contact_->updateActiveSet(true)
-         || contact_->updateMultipliersNested(solver)
-        );
+    if (!contact_.valid())
+    {
+        return false;
+    }
+    if (contact_->updateActiveSet(true))
+    {
+        return true;
+    }
+    List<vector> dw, dpsi;
+    if (contact_->updateMultipliersNested(solver, dw, dpsi))
+    {
+        if (dw.size())
+        {
+            correct(dw, dpsi);
+        }
+        return true;
+    }
+    return false;
 }
 
 

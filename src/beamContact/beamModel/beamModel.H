@@ -170,7 +170,8 @@ public:
         //- After a converged Newton solve: re-check the contact active set
         //- and make the nested multiplier update; true if either changed
         //- (the step is not converged yet). solver holds the factorised
-        //- tangent of the last Newton iteration
+        //- tangent of the last Newton iteration. A multiplier update also
+        //- moves the beams by their linear response to it
         bool contactChanged(beamLinearSolver& solver);
 
         //- Empty, or the message of a contact pass-through

@@ -419,8 +419,15 @@ public:
 
         //- After a converged Newton solve: nested multiplier update if a
         //- gap is above gapTolerance, with solver holding the factorised
-        //- tangent of the last iteration; true if the multipliers changed
-        bool updateMultipliersNested(beamLinearSolver& solver);
+        //- tangent of the last iteration; true if the multipliers changed,
+        //- then with the structure's linear response to the change (the
+        //- predictor of the next iteration) in dw, dpsi (else empty)
+        bool updateMultipliersNested
+        (
+            beamLinearSolver& solver,
+            List<vector>& dw,
+            List<vector>& dpsi
+        );
 
         //- Empty, or the message of a pass-through in the current state
         string passThrough(const scalar t) const;

@@ -174,9 +174,14 @@ void Foam::beamContactModel::warnUpdates() const
 
 bool Foam::beamContactModel::updateMultipliersNested
 (
-    beamLinearSolver& solver
+    beamLinearSolver& solver,
+    List<vector>& dwPredicted,
+    List<vector>& dpsiPredicted
 )
 {
+    dwPredicted.clear();
+    dpsiPredicted.clear();
+
     // Contacts whose law has multipliers and whose gap is not yet within
     // its tolerance (while updates are left)
     bool insideDue = false;
@@ -278,6 +283,11 @@ bool Foam::beamContactModel::updateMultipliersNested
         solver.solveAgain(Rn, Rm, dw, dpsi);
         stencil.gapChanges(dw, dpsi, dgReleased);
     }
+    scalarField lambda0(due.size());
+    forAll(due, j)
+    {
+        lambda0[j] = pairs_[due[j]].lambda;
+    }
     for (const label i : released)
     {
         pairs_[i].lambda = 0;
@@ -287,6 +297,21 @@ bool Foam::beamContactModel::updateMultipliersNested
         contactPair& p = pairs_[set[j]];
         p.lambda = max(scalar(0), p.lambda + dLambda[j]);
     }
+
+    // The predictor of the next Newton solve: the structure's linear
+    // response to the multiplier change, dx = dx/dlambda dlambda (one more
+    // substitution), so that Newton starts where the step on the
+    // multipliers assumed the structure to be
+    scalarField change(due.size());
+    forAll(due, j)
+    {
+        change[j] = pairs_[due[j]].lambda - lambda0[j];
+    }
+    multiplierStencils(due, stencil);
+    Rn = Zero;
+    Rm = Zero;
+    stencil.forces(change, Rn, Rm);
+    solver.solveAgain(Rn, Rm, dwPredicted, dpsiPredicted);
 
     ++updates_;
     return true;
