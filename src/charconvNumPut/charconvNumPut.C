@@ -53,17 +53,11 @@ protected:
         )
         {
             char buf[128];
-            const std::to_chars_result r = std::to_chars
-            (
-                buf,
-                buf + sizeof(buf),
-                v,
-                std::chars_format::general,
-                int(precision)
-            );
-            if (r.ec == std::errc())
+            char* end =
+                Foam::writeGeneral(buf, buf + sizeof(buf), v, int(precision));
+            if (end != buf)
             {
-                return std::copy(buf, r.ptr, out);
+                return std::copy(buf, end, out);
             }
         }
         return std::num_put<char>::do_put(out, str, fill, v);
@@ -92,6 +86,27 @@ bool Foam::charconvNumPutInUse()
     (
         &std::use_facet<std::num_put<char>>(std::locale())
     ) != nullptr;
+}
+
+
+char* Foam::writeGeneral(char* first, char* last, double v, int precision)
+{
+    const std::to_chars_result r = std::to_chars
+    (
+        first,
+        last,
+        v,
+        std::chars_format::general,
+        precision
+    );
+    return r.ec == std::errc() ? r.ptr : first;
+}
+
+
+char* Foam::writeInteger(char* first, char* last, long v)
+{
+    const std::to_chars_result r = std::to_chars(first, last, v);
+    return r.ec == std::errc() ? r.ptr : first;
 }
 
 

@@ -24,8 +24,10 @@ Description
     field width, a decimal point other than '.') is left to the standard
     facet. Streams opened afterwards use it.
 
-    This library is compiled as C++17 and includes no OpenFOAM header (v1912
-    is C++11); its interface is these two functions.
+    writeGeneral and writeInteger give the same characters into a buffer,
+    for tables written row by row (contacts.dat) without a stream call per
+    number. This library is compiled as C++17 and includes no OpenFOAM
+    header (v1912 is C++11); its interface is these four functions.
 
 SourceFiles
     charconvNumPut.C
@@ -46,6 +48,15 @@ void useCharconvNumPut();
 
 //- Does the global locale write numbers with it?
 bool charconvNumPutInUse();
+
+//- Write v into [first, last) as that facet does (general format, the
+//- given significant digits); the end of the characters, or first if they
+//- do not fit
+char* writeGeneral(char* first, char* last, double v, int precision);
+
+//- Write the integer v into [first, last); the end, or first if it does
+//- not fit
+char* writeInteger(char* first, char* last, long v);
 
 } // End namespace Foam
 

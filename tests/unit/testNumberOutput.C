@@ -17,7 +17,9 @@ Description
     the whole range of exponents (subnormals included), signed zeros,
     integers, round-half cases, infinities and NaN; and the formats the
     facet leaves to the standard one (scientific, fixed, showpoint, a
-    field width) must keep theirs. Exact comparison: no tolerance.
+    field width) must keep theirs; writeGeneral and writeInteger (the rows
+    of contacts.dat) must give the characters of printf and std::to_string.
+    Exact comparison: no tolerance.
 
 \*---------------------------------------------------------------------------*/
 
@@ -119,6 +121,30 @@ TEST_CASE
     const double nan = std::numeric_limits<double>::quiet_NaN();
     CHECK(streamed(12, nan) == printfG(12, nan));
     CHECK(streamed(12, -nan) == printfG(12, -nan));
+}
+
+
+TEST_CASE
+(
+    "writeGeneral and writeInteger give the characters of printf",
+    "[numberOutput]"
+)
+{
+    char buf[64];
+    long different = 0;
+    for (const double v : samples())
+    {
+        char* end = Foam::writeGeneral(buf, buf + sizeof(buf), v, 12);
+        different += std::string(buf, end) != printfG(12, v);
+    }
+    CHECK(different == 0);
+    for (const long v : {0L, 7L, -42L, 1234567890123L, -9223372036854775807L})
+    {
+        char* end = Foam::writeInteger(buf, buf + sizeof(buf), v);
+        CHECK(std::string(buf, end) == std::to_string(v));
+    }
+    // Too small a buffer: nothing written
+    CHECK(Foam::writeGeneral(buf, buf + 3, 1.0/3.0, 12) == buf);
 }
 
 

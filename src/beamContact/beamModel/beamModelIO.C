@@ -220,18 +220,20 @@ void Foam::beamModel::write() const
     // The state to the last bit, whatever the writePrecision: a restart
     // from W and Theta alone rebuilds Lambda = exp(Theta) Lambda0, which
     // differs from the multiplicatively updated rotations in the last bits
-    {
-        const uniformState::fullPrecision digits;
-        IOdictionary state(uniformState::io(mesh_.time(), "beamState", false));
-        for (const beam& b : beams_)
+    uniformState::write
+    (
+        uniformState::io(mesh_.time(), "beamState", false),
+        [this](Ostream& os)
         {
-            dictionary d;
-            d.add("w", b.w());
-            d.add("Lambda", b.Lambda());
-            state.add(b.name(), d);
+            for (const beam& b : beams_)
+            {
+                os.beginBlock(b.name());
+                os.writeEntry("w", b.w());
+                os.writeEntry("Lambda", b.Lambda());
+                os.endBlock() << nl;
+            }
         }
-        uniformState::write(state);
-    }
+    );
 
     if (contact_.valid())
     {

@@ -11,6 +11,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "uniformState.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -43,6 +45,25 @@ bool Foam::uniformState::write(const IOdictionary& dict)
         IOstream::UNCOMPRESSED,
         true
     );
+}
+
+
+bool Foam::uniformState::write
+(
+    const IOobject& io,
+    const std::function<void(Ostream&)>& entries
+)
+{
+    mkDir(io.path());
+    OFstream os(io.objectPath());
+    os.precision(17);
+    if (!io.writeHeader(os, IOdictionary::typeName))
+    {
+        return false;
+    }
+    entries(os);
+    IOobject::writeEndDivider(os);
+    return os.good();
 }
 
 

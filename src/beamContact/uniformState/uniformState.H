@@ -15,8 +15,9 @@ Description
     The restart state of the solver in <time>/uniform/<name> dictionaries
     (beamState, contactState, loadStep): not registered, read if present,
     written in ASCII whatever the writeFormat (a binary list in a
-    dictionary entry cannot be read back), and with fullPrecision to the
-    last bit.
+    dictionary entry cannot be read back), and to the last bit (17
+    digits: fullPrecision while an IOdictionary is built, or entry by entry
+    straight to the file).
 
 SourceFiles
     uniformState.C
@@ -28,6 +29,8 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "Time.H"
+
+#include <functional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -42,6 +45,15 @@ IOobject io(const Time& runTime, const word& name, const bool read);
 
 //- Write dict in ASCII; true if written
 bool write(const IOdictionary& dict);
+
+//- Write the dictionary file of io in ASCII, its entries written by
+//- entries(os) straight to the file with 17 digits (no round trip through
+//- tokens, as adding a large list to a dictionary makes); true if written
+bool write
+(
+    const IOobject& io,
+    const std::function<void(Ostream&)>& entries
+);
 
 //- While in scope, entries added to a dictionary keep all 17 digits (they
 //- are stored as text at the default precision)

@@ -15,6 +15,62 @@ License
 #include "postProcessingFile.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
+#include "charconvNumPut.H"
+
+#include <string>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A line of a table built in a buffer, numbers as the streams write them
+//- at 12 digits (one stream call per row instead of one per number: the
+//- contacts of the 8 pi twist are 100 000 rows)
+class tableRow
+{
+    std::string s_;
+
+public:
+
+    tableRow& operator<<(const double v)
+    {
+        char buf[64];
+        char* end = Foam::writeGeneral(buf, buf + sizeof(buf), v, 12);
+        s_.append(buf, end);
+        return *this;
+    }
+
+    tableRow& operator<<(const Foam::label v)
+    {
+        char buf[32];
+        char* end = Foam::writeInteger(buf, buf + sizeof(buf), v);
+        s_.append(buf, end);
+        return *this;
+    }
+
+    tableRow& operator<<(const std::string& text)
+    {
+        s_ += text;
+        return *this;
+    }
+
+    tableRow& operator<<(const char c)
+    {
+        s_ += c;
+        return *this;
+    }
+
+    //- Write the rows so far to os and start again
+    void writeTo(Foam::OFstream& os)
+    {
+        os.stdStream().write(s_.data(), s_.size());
+        s_.clear();
+    }
+};
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -42,8 +98,8 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
         );
     }
 
-    OFstream& os = contactsFile_();
-    os.precision(12);
+    tableRow rows;
+    const std::string line(" line "), point(" point ");
     label nActive = 0;
     scalar minGap = searchDistance_;
     scalar maxForce = 0;
@@ -61,15 +117,17 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
         const scalar f =
             (p.line ? curves_[p.beamA].cellLength() : 1)
            *law(p).force(k.gap, p.lambda);
-        os  << runTime.value() << (p.line ? " line " : " point ")
+        rows<< runTime.value() << (p.line ? line : point)
             << beams_[p.beamA].name() << ' ' << cA << ' ' << xiA << ' '
             << beams_[p.beamB].name() << ' ' << cB << ' ' << xiB << ' '
             << k.gap << ' ' << f << ' '
-            << k.F.x() << ' ' << k.F.y() << ' ' << k.F.z() << nl;
+            << k.F.x() << ' ' << k.F.y() << ' ' << k.F.z() << '\n';
         ++nActive;
         minGap = min(minGap, k.gap);
         maxForce = max(maxForce, f);
     }
+    OFstream& os = contactsFile_();
+    rows.writeTo(os);
     os.flush();
 
     OFstream& sum = summaryFile_();
@@ -83,8 +141,6 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
 {
     // Multipliers to the last digit whatever the writePrecision (where the
     // nested update stops within gapTolerance depends on them)
-    const uniformState::fullPrecision digits;
-    IOdictionary state(uniformState::io(runTime, "contactState", false));
     const label n = pairs_.size();
     wordList kind(n), beamA(n), beamB(n);
     scalarList s(n), u(n), lambda(n);
@@ -102,15 +158,21 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
         lambda[i] = p.lambda;
         active[i] = p.active;
     }
-    state.add("kind", kind);
-    state.add("beamA", beamA);
-    state.add("beamB", beamB);
-    state.add("s", s);
-    state.add("u", u);
-    state.add("normal", normal);
-    state.add("lambda", lambda);
-    state.add("active", active);
-    uniformState::write(state);
+    uniformState::write
+    (
+        uniformState::io(runTime, "contactState", false),
+        [&](Ostream& os)
+        {
+            os.writeEntry("kind", kind);
+            os.writeEntry("beamA", beamA);
+            os.writeEntry("beamB", beamB);
+            os.writeEntry("s", s);
+            os.writeEntry("u", u);
+            os.writeEntry("normal", normal);
+            os.writeEntry("lambda", lambda);
+            os.writeEntry("active", active);
+        }
+    );
 }
 
 

@@ -130,70 +130,85 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         rank[order_[i]] = i;
     }
 
-    // Fill-in: row i of the factors holds the columns of row i of A and,
-    // for each column k < i of it (including fill), the columns > k of row
-    // k of U
-    List<labelList> rows(n);
-    labelList mark(n, -1);
+    // Fill-in from the elimination tree (Liu): the columns j < i of row i
+    // of L are the nodes on the tree paths from the columns of row i of A
+    // up to i; the pattern is symmetric, so row i of U holds the rows k > i
+    // whose L has column i
+    labelList parent(n, -1), ancestor(n, -1), mark(n, -1);
+    labelList lowerStart(n + 1, 0);
+    DynamicList<label> lower(4*pos.size());
+    labelList upperCount(n, 0);
     for (label i = 0; i < n; ++i)
     {
-        DynamicList<label> row;
-        std::priority_queue<label, std::vector<label>, std::greater<label>>
-            lower;
-
-        row.append(i);
         mark[i] = i;
         for (const label c : cellCells[order_[i]])
         {
-            const label j = rank[c];
-            mark[j] = i;
-            row.append(j);
-            if (j < i)
+            label j = rank[c];
+            if (j >= i)
             {
-                lower.push(j);
+                continue;
+            }
+            // The tree (with path compression in ancestor)
+            label r = j;
+            while (ancestor[r] != -1 && ancestor[r] != i)
+            {
+                const label up = ancestor[r];
+                ancestor[r] = i;
+                r = up;
+            }
+            if (ancestor[r] == -1)
+            {
+                ancestor[r] = i;
+                parent[r] = i;
+            }
+            // The path from j up to a node already in the row
+            for (; mark[j] != i; j = parent[j])
+            {
+                mark[j] = i;
+                lower.append(j);
+                ++upperCount[j];
             }
         }
-        while (!lower.empty())
-        {
-            const label k = lower.top();
-            lower.pop();
-            for (const label j : rows[k])
-            {
-                if (j > k && mark[j] != i)
-                {
-                    mark[j] = i;
-                    row.append(j);
-                    if (j < i)
-                    {
-                        lower.push(j);
-                    }
-                }
-            }
-        }
-        std::sort(row.begin(), row.end());
-        rows[i].transfer(row);
+        lowerStart[i + 1] = lower.size();
     }
 
+    // Rows of the factors: lower part, diagonal, upper part, each sorted
     rowStart_.setSize(n + 1);
     diag_.setSize(n);
     rowStart_[0] = 0;
     for (label i = 0; i < n; ++i)
     {
-        rowStart_[i + 1] = rowStart_[i] + rows[i].size();
+        rowStart_[i + 1] =
+            rowStart_[i] + (lowerStart[i + 1] - lowerStart[i]) + 1
+          + upperCount[i];
     }
     cols_.setSize(rowStart_[n]);
+    labelList next(n);
     for (label i = 0; i < n; ++i)
     {
-        forAll(rows[i], k)
+        label* row = cols_.data() + rowStart_[i];
+        const label nLower = lowerStart[i + 1] - lowerStart[i];
+        std::copy
+        (
+            lower.cdata() + lowerStart[i],
+            lower.cdata() + lowerStart[i + 1],
+            row
+        );
+        std::sort(row, row + nLower);
+        diag_[i] = rowStart_[i] + nLower;
+        cols_[diag_[i]] = i;
+        next[i] = diag_[i] + 1;
+    }
+    // Row k > i lists i in its lower part: i's upper part gets k, in
+    // increasing k
+    for (label k = 0; k < n; ++k)
+    {
+        for (label s = lowerStart[k]; s < lowerStart[k + 1]; ++s)
         {
-            cols_[rowStart_[i] + k] = rows[i][k];
-            if (rows[i][k] == i)
-            {
-                diag_[i] = rowStart_[i] + k;
-            }
+            const label i = lower[s];
+            cols_[next[i]++] = k;
         }
     }
-
     mapBlocks(system);
 
     values_.setSize(36*cols_.size());
@@ -233,21 +248,19 @@ bool Foam::beamLinearSolvers::blockLU::mapBlocks(const beamSystem& system)
         slotOfBlock_[b] = label(slot - cols_.cdata());
     }
 
-    labelList used(slotOfBlock_);
-    std::sort(used.begin(), used.end());
-    fillSlots_.clear();
-    label next = 0;
-    for (const label s : used)
+    // The slots no block of the system is scattered to
+    std::vector<char> used(cols_.size(), 0);
+    for (const label s : slotOfBlock_)
     {
-        while (next < s)
-        {
-            fillSlots_.append(next++);
-        }
-        next = s + 1;
+        used[s] = 1;
     }
-    while (next < cols_.size())
+    fillSlots_.clear();
+    for (label s = 0; s < cols_.size(); ++s)
     {
-        fillSlots_.append(next++);
+        if (!used[s])
+        {
+            fillSlots_.append(s);
+        }
     }
     return true;
 }
