@@ -30,40 +30,39 @@ namespace beamLinearSolvers
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::beamLinearSolvers::blockLU::scatter(const beamSystem& system)
-{
-    // Each block of the system has a slot of its own; the other slots
-    // are fill, zero before the factorisation
-    for (const label s : fillSlots_)
-    {
-        std::fill(&values_[36*s], &values_[36*s] + 36, scalar(0));
-    }
-    const UList<beamSystem::block>& blocks = system.blocks();
-    forAll(blocks, b)
-    {
-        const beamSystem::block& B = blocks[b];
-        scalar* v = &values_[36*slotOfBlock_[b]];
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-            {
-                v[6*i + j] = B.nw.component(3*i + j);
-                v[6*i + 3 + j] = B.npsi.component(3*i + j);
-                v[6*(3 + i) + j] = B.mw.component(3*i + j);
-                v[6*(3 + i) + 3 + j] = B.mpsi.component(3*i + j);
-            }
-        }
-    }
-}
-
-
-bool Foam::beamLinearSolvers::blockLU::factorise()
+bool Foam::beamLinearSolvers::blockLU::factorise(const beamSystem& system)
 {
     const label n = diag_.size();
+    const UList<beamSystem::block>& blocks = system.blocks();
     scalar L[36];
 
     for (label i = 0; i < n; ++i)
     {
+        // Row i of the system (fill slots zero); the rows above are
+        // factorised, the rows below not yet touched
+        std::fill
+        (
+            &values_[36*rowStart_[i]],
+            &values_[36*rowStart_[i + 1]],
+            scalar(0)
+        );
+        for (label r = rowBlockStart_[i]; r < rowBlockStart_[i + 1]; ++r)
+        {
+            const label b = blocksOfRow_[r];
+            const beamSystem::block& B = blocks[b];
+            scalar* v = &values_[36*slotOfBlock_[b]];
+            for (int a = 0; a < 3; ++a)
+            {
+                for (int c = 0; c < 3; ++c)
+                {
+                    v[6*a + c] = B.nw.component(3*a + c);
+                    v[6*a + 3 + c] = B.npsi.component(3*a + c);
+                    v[6*(3 + a) + c] = B.mw.component(3*a + c);
+                    v[6*(3 + a) + 3 + c] = B.mpsi.component(3*a + c);
+                }
+            }
+        }
+
         for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
         {
             slotOfColumn_[cols_[s]] = s;
@@ -170,9 +169,8 @@ bool Foam::beamLinearSolvers::blockLU::solve
 )
 {
     prepare(system);
-    scatter(system);
     fellBack_ = false;
-    if (!factorise())
+    if (!factorise(system))
     {
         if (!fallback_.valid())
         {

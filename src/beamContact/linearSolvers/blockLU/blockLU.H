@@ -86,9 +86,11 @@ class blockLU
         labelList diag_;
 
         //- Slot of each block of the beamSystem (each its own), and the
-        //- slots of no block (fill)
+        //- blocks of each factor row: blocksOfRow_[rowBlockStart_[i] ..
+        //- rowBlockStart_[i+1]-1]
         labelList slotOfBlock_;
-        DynamicList<label> fillSlots_;
+        labelList rowBlockStart_;
+        labelList blocksOfRow_;
 
         //- Factor values, 36 per slot (row-major 6x6); a DynamicList, so
         //- that a re-analysis (contact blocks that moved) keeps its memory
@@ -131,15 +133,15 @@ class blockLU
         //- the system of the step (a restart reproduces it)
         void prepare(const beamSystem& system);
 
-        //- Copy the blocks of the system into the factor pattern
-        void scatter(const beamSystem& system);
-
-        //- Factorise in place; false if a pivot block is singular.
+        //- Factorise the system in the factor pattern, row by row: each
+        //- row is filled with its blocks of the system (zero elsewhere)
+        //- just before it is eliminated, while it is in the cache; false
+        //- if a pivot block is singular.
         //- Compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA; taken
         //- where the processor has them), as is substitute(): the 6x6
         //- block products are most of the time of a contact run
         __attribute__((target_clones("arch=x86-64-v3", "default")))
-        bool factorise();
+        bool factorise(const beamSystem& system);
 
         //- Forward and back substitution of x_ with the factors
         __attribute__((target_clones("arch=x86-64-v3", "default")))

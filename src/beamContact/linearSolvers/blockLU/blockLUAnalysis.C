@@ -248,19 +248,23 @@ bool Foam::beamLinearSolvers::blockLU::mapBlocks(const beamSystem& system)
         slotOfBlock_[b] = label(slot - cols_.cdata());
     }
 
-    // The slots no block of the system is scattered to
-    std::vector<char> used(cols_.size(), 0);
-    for (const label s : slotOfBlock_)
+    // The blocks of each factor row
+    const label n = diag_.size();
+    rowBlockStart_.setSize(n + 1);
+    rowBlockStart_ = 0;
+    forAll(pos, b)
     {
-        used[s] = 1;
+        ++rowBlockStart_[rank_[pos[b].first()] + 1];
     }
-    fillSlots_.clear();
-    for (label s = 0; s < cols_.size(); ++s)
+    for (label i = 0; i < n; ++i)
     {
-        if (!used[s])
-        {
-            fillSlots_.append(s);
-        }
+        rowBlockStart_[i + 1] += rowBlockStart_[i];
+    }
+    blocksOfRow_.setSize(pos.size());
+    labelList next(SubList<label>(rowBlockStart_, n));
+    forAll(pos, b)
+    {
+        blocksOfRow_[next[rank_[pos[b].first()]]++] = b;
     }
     return true;
 }
