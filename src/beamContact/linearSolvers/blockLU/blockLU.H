@@ -16,9 +16,9 @@ Description
 
     The cells are ordered by minimum degree on the symmetrised block graph
     (no fill for chains of cells; for beams coupled by contacts far less
-    fill than a Cuthill-McKee band); the fill-in pattern of the factors is
-    computed once and kept while the pattern version of the system does
-    not change. The
+    fill than a Cuthill-McKee band); the fill-in pattern of the factors
+    (from the elimination tree) is kept while the blocks of the system fit
+    in it within a load step (prepare()). The
     numeric factorisation is row-oriented block Gaussian elimination with
     partial pivoting inside each 6x6 diagonal block (no pivoting between
     cells), so it suits the beam tangent, whose diagonal blocks carry the
