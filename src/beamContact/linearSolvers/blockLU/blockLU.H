@@ -37,6 +37,7 @@ SourceFiles
     blockLU.C
     blockLUAnalysis.C
     denseBlocks.H
+    minimumDegree.C
 
 \*---------------------------------------------------------------------------*/
 
