@@ -139,9 +139,13 @@ void Foam::loadStepControl::writeTime() const
     model_.write();
     if (adjust_)
     {
-        IOdictionary loadStep(uniformState::io(runTime_, "loadStep", false));
-        loadStep.add("deltaT", nextDeltaT_);
-        ok = uniformState::write(loadStep) && ok;
+        ok =
+            uniformState::write
+            (
+                uniformState::io(runTime_, "loadStep", false),
+                [this](Ostream& os) { os.writeEntry("deltaT", nextDeltaT_); }
+            )
+         && ok;
     }
     if (!ok)
     {

@@ -36,18 +36,6 @@ Foam::IOobject Foam::uniformState::io
 }
 
 
-bool Foam::uniformState::write(const IOdictionary& dict)
-{
-    return dict.writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-}
-
-
 bool Foam::uniformState::write
 (
     const IOobject& io,

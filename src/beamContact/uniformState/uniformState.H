@@ -15,9 +15,8 @@ Description
     The restart state of the solver in <time>/uniform/<name> dictionaries
     (beamState, contactState, loadStep): not registered, read if present,
     written in ASCII whatever the writeFormat (a binary list in a
-    dictionary entry cannot be read back), and to the last bit (17
-    digits: fullPrecision while an IOdictionary is built, or entry by entry
-    straight to the file).
+    dictionary entry cannot be read back), and to the last bit (17 digits,
+    entry by entry straight to the file).
 
 SourceFiles
     uniformState.C
@@ -43,9 +42,6 @@ namespace uniformState
 //- present)
 IOobject io(const Time& runTime, const word& name, const bool read);
 
-//- Write dict in ASCII; true if written
-bool write(const IOdictionary& dict);
-
 //- Write the dictionary file of io in ASCII, its entries written by
 //- entries(os) straight to the file with 17 digits (no round trip through
 //- tokens, as adding a large list to a dictionary makes); true if written
@@ -54,25 +50,6 @@ bool write
     const IOobject& io,
     const std::function<void(Ostream&)>& entries
 );
-
-//- While in scope, entries added to a dictionary keep all 17 digits (they
-//- are stored as text at the default precision)
-class fullPrecision
-{
-    const unsigned precision_;
-
-public:
-
-    fullPrecision()
-    :
-        precision_(IOstream::defaultPrecision(17))
-    {}
-
-    ~fullPrecision()
-    {
-        IOstream::defaultPrecision(precision_);
-    }
-};
 
 } // End namespace uniformState
 } // End namespace Foam

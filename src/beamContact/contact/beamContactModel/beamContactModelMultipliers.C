@@ -230,8 +230,11 @@ bool Foam::beamContactModel::updateMultipliersNested
     labelList set(due);
     DynamicList<label> released;
     scalarField dgReleased(set.size(), 0);
-    multiplierStencil stencil, releasedStencil;
-    multiplierStencils(set, stencil);
+    // The stencil of all due (also that of the set before any release),
+    // of the kept set after a release, and of the released
+    multiplierStencil dueStencil, keptStencil, releasedStencil;
+    multiplierStencils(due, dueStencil);
+    const multiplierStencil* stencil = &dueStencil;
     List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
     for (label pass = 0; pass < 10; ++pass)
     {
@@ -240,7 +243,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         {
             g[j] = kernels_[set[j]].gap + dgReleased[j];
         }
-        if (!multiplierCorrection(set, stencil, g, solver, dLambda))
+        if (!multiplierCorrection(set, *stencil, g, solver, dLambda))
         {
             // Eq. 35 if GMRES broke down
             forAll(set, j)
@@ -268,7 +271,8 @@ bool Foam::beamContactModel::updateMultipliersNested
             break;
         }
         set = kept;
-        multiplierStencils(set, stencil);
+        multiplierStencils(set, keptStencil);
+        stencil = &keptStencil;
 
         // Gap change of the kept contacts from the released multipliers
         scalarField v(released.size());
@@ -281,7 +285,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         multiplierStencils(released, releasedStencil);
         releasedStencil.forces(v, Rn, Rm);
         solver.solveAgain(Rn, Rm, dw, dpsi);
-        stencil.gapChanges(dw, dpsi, dgReleased);
+        stencil->gapChanges(dw, dpsi, dgReleased);
     }
     scalarField lambda0(due.size());
     forAll(due, j)
@@ -307,10 +311,9 @@ bool Foam::beamContactModel::updateMultipliersNested
     {
         change[j] = pairs_[due[j]].lambda - lambda0[j];
     }
-    multiplierStencils(due, stencil);
     Rn = Zero;
     Rm = Zero;
-    stencil.forces(change, Rn, Rm);
+    dueStencil.forces(change, Rn, Rm);
     solver.solveAgain(Rn, Rm, dwPredicted, dpsiPredicted);
 
     ++updates_;
