@@ -191,6 +191,17 @@ public:
 
 private:
 
+    //- A kernel node in the system: its cell, end (or -1), the derivatives
+    //- of its position (Pw, Ppsi) and rotation (Qpsi) with respect to the
+    //- cell's unknowns and the arm r_b - r_C of an end node (else 0)
+    struct nodeMap
+    {
+        label cell, end;
+        tensor Pw, Ppsi, Qpsi;
+        vector arm;
+    };
+
+
     // Private Data
 
         //- The beams
@@ -274,17 +285,11 @@ private:
         //- Add the node forces of pair i to the system
         void addPair(const label i, beamSystem& system, const bool jac);
 
-        //- Per node of the kernel of pair i: its cell, end (or -1), the
-        //- derivatives dp/dw, dp/dpsi of its position with respect to the
-        //- cell's unknowns and the arm r_b - r_C of an end node (else 0)
+        //- The system maps of the nodes of the kernel of pair i
         void nodeMaps
         (
             const label i,
-            FixedList<label, pointContact::maxNodes>& cell,
-            FixedList<label, pointContact::maxNodes>& end,
-            FixedList<tensor, pointContact::maxNodes>& Pw,
-            FixedList<tensor, pointContact::maxNodes>& Ppsi,
-            FixedList<vector, pointContact::maxNodes>& arm
+            FixedList<nodeMap, pointContact::maxNodes>& maps
         ) const;
 
         //- Nested update: the multiplier stencil of the contacts due

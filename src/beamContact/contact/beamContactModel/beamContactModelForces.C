@@ -95,69 +95,73 @@ void Foam::beamContactModel::addPair
         nRows
     );
 
-    // Cell, end (or -1) and the derivatives dp/dw, dp/dpsi of every node;
-    // the arm r_b - r_C of end nodes
-    FixedList<label, pointContact::maxNodes> cell, end;
-    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
-    FixedList<vector, pointContact::maxNodes> arm;
-    nodeMaps(i, cell, end, Pw, Ppsi, arm);
+    FixedList<nodeMap, pointContact::maxNodes> map;
+    nodeMaps(i, map);
 
     // Predictor (first iteration): the change of a prescribed end node
     // still to be applied, linearised as the beam faces do
-    FixedList<vector, pointContact::maxNodes> dwPrescribed;
+    FixedList<vector, pointContact::maxNodes> dwPre, dpsiPre;
     bool predictor = false;
     for (label n = 0; n < k.nNodes; ++n)
     {
-        dwPrescribed[n] = Zero;
-        if (end[n] >= 0)
+        dwPre[n] = Zero;
+        dpsiPre[n] = Zero;
+        if (map[n].end >= 0)
         {
             const bool onA = (n < k.a.size);
             const beam& b = beams_[onA ? p.beamA : p.beamB];
-            dwPrescribed[n] = b.end(end[n]).dwPrescribed;
-            predictor = predictor || (magSqr(dwPrescribed[n]) > 0);
+            dwPre[n] = b.end(map[n].end).dwPrescribed;
+            dpsiPre[n] = b.end(map[n].end).dpsiPrescribed;
+            predictor =
+                predictor || (magSqr(dwPre[n]) + magSqr(dpsiPre[n]) > 0);
         }
     }
 
     for (label n = 0; n < nRows; ++n)
     {
+        const nodeMap& r = map[n];
         const vector& Fn = k.Fnode[n];
-        system.addResidual(cell[n], Fn, arm[n] ^ Fn);
+        system.addResidual(r.cell, Fn, (r.arm ^ Fn) + k.Cnode[n]);
         if (jac && predictor)
         {
-            vector dF(Zero);
+            vector dF(Zero), dC(Zero);
             for (label m = 0; m < k.nNodes; ++m)
             {
-                dF += k.dFnode[n][m] & dwPrescribed[m];
+                const pointContact::nodeBlock& K = k.dNode[n][m];
+                dF += (K.Fp & dwPre[m]) + (K.Fpsi & dpsiPre[m]);
+                dC += (K.Cp & dwPre[m]) + (K.Cpsi & dpsiPre[m]);
             }
             system.addResidual
             (
-                cell[n],
+                r.cell,
                 dF,
-                (arm[n] ^ dF) + (dwPrescribed[n] ^ Fn)
+                (r.arm ^ dF) + (dwPre[n] ^ Fn) + dC
             );
         }
         if (!jac)
         {
             continue;
         }
-        const tensor armx(rotation::spin(arm[n]));
+        const tensor armx(rotation::spin(r.arm));
         for (label m = 0; m < k.nNodes; ++m)
         {
-            const tensor dFw = k.dFnode[n][m] & Pw[m];
-            const tensor dFpsi = k.dFnode[n][m] & Ppsi[m];
-            beamSystem::block& B = system(cell[n], cell[m]);
+            const pointContact::nodeBlock& K = k.dNode[n][m];
+            const nodeMap& c = map[m];
+            const tensor dFw = K.Fp & c.Pw;
+            const tensor dFpsi = (K.Fp & c.Ppsi) + (K.Fpsi & c.Qpsi);
+            beamSystem::block& B = system(r.cell, c.cell);
             B.nw += dFw;
             B.npsi += dFpsi;
-            B.mw += armx & dFw;
-            B.mpsi += armx & dFpsi;
+            B.mw += (armx & dFw) + (K.Cp & c.Pw);
+            B.mpsi += (armx & dFpsi) + (K.Cp & c.Ppsi) + (K.Cpsi & c.Qpsi);
         }
-        if (end[n] >= 0)
+        if (r.end >= 0)
         {
             // d(arm) = (Gww - I) dw_C + Gwpsi dpsi_C
             const tensor Fx(rotation::spin(Fn));
-            beamSystem::block& B = system(cell[n], cell[n]);
-            B.mw -= Fx & (Pw[n] - tensor::I);
-            B.mpsi -= Fx & Ppsi[n];
+            beamSystem::block& B = system(r.cell, r.cell);
+            B.mw -= Fx & (r.Pw - tensor::I);
+            B.mpsi -= Fx & r.Ppsi;
         }
     }
 }
@@ -166,11 +170,7 @@ void Foam::beamContactModel::addPair
 void Foam::beamContactModel::nodeMaps
 (
     const label i,
-    FixedList<label, pointContact::maxNodes>& cell,
-    FixedList<label, pointContact::maxNodes>& end,
-    FixedList<tensor, pointContact::maxNodes>& Pw,
-    FixedList<tensor, pointContact::maxNodes>& Ppsi,
-    FixedList<vector, pointContact::maxNodes>& arm
+    FixedList<nodeMap, pointContact::maxNodes>& map
 ) const
 {
     const contactPair& p = pairs_[i];
@@ -180,18 +180,21 @@ void Foam::beamContactModel::nodeMaps
         const bool onA = (n < k.a.size);
         const label bi = onA ? p.beamA : p.beamB;
         const label j = onA ? k.a.first + n : k.b.first + n - k.a.size;
-        node(bi, j, cell[n], end[n]);
-        Pw[n] = tensor::I;
-        Ppsi[n] = Zero;
-        arm[n] = Zero;
-        if (end[n] >= 0)
+        nodeMap& r = map[n];
+        node(bi, j, r.cell, r.end);
+        r.Pw = tensor::I;
+        r.Ppsi = Zero;
+        r.Qpsi = tensor::I;
+        r.arm = Zero;
+        if (r.end >= 0)
         {
             const beam& b = beams_[bi];
-            const beam::endNode& e = b.end(end[n]);
-            const label c = cell[n] - b.start();
-            Pw[n] = e.Gww;
-            Ppsi[n] = e.Gwpsi;
-            arm[n] = e.r - (b.r0()[c] + b.w()[c]);
+            const beam::endNode& e = b.end(r.end);
+            const label c = r.cell - b.start();
+            r.Pw = e.Gww;
+            r.Ppsi = e.Gwpsi;
+            r.Qpsi = e.Gpsipsi;
+            r.arm = e.r - (b.r0()[c] + b.w()[c]);
         }
     }
 }

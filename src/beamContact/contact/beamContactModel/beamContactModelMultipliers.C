@@ -43,27 +43,33 @@ void Foam::beamContactModel::multiplierStencils
     multiplierStencil& S
 ) const
 {
-    FixedList<label, pointContact::maxNodes> cell, end;
-    FixedList<tensor, pointContact::maxNodes> Pw, Ppsi;
-    FixedList<vector, pointContact::maxNodes> arm, dgdp;
+    FixedList<nodeMap, pointContact::maxNodes> map;
+    FixedList<vector, pointContact::maxNodes> dgdp, dgdpsi;
     S.clear();
     for (const label i : due)
     {
         const pointContact& k = kernels_[i];
         const scalar LC =
             pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
-        nodeMaps(i, cell, end, Pw, Ppsi, arm);
-        k.gapGradient(dgdp);
+        nodeMaps(i, map);
+        k.gapGradient(dgdp, dgdpsi);
 
         for (label n = 0; n < nForcedNodes(i); ++n)
         {
             const vector Fn((LC*k.W[n])*k.d);
-            S.addForce(cell[n], Fn, arm[n] ^ Fn);
+            const vector Cn((LC*k.T[n])*(k.t[n] ^ k.d));
+            S.addForce(map[n].cell, Fn, (map[n].arm ^ Fn) + Cn);
         }
         for (label n = 0; n < k.nNodes; ++n)
         {
-            // dg = dgdp . (Pw dw + Ppsi dpsi)
-            S.addGap(cell[n], dgdp[n] & Pw[n], dgdp[n] & Ppsi[n]);
+            // dg = dgdp . (Pw dw + Ppsi dpsi) + dgdpsi . Qpsi dpsi
+            const nodeMap& r = map[n];
+            S.addGap
+            (
+                r.cell,
+                dgdp[n] & r.Pw,
+                (dgdp[n] & r.Ppsi) + (dgdpsi[n] & r.Qpsi)
+            );
         }
         S.endContact();
     }

@@ -20,8 +20,6 @@ Foam::hermiteCentreline::hermiteCentreline(const beam& b)
     h_(b.cellLength()),
     nCells_(b.nCells()),
     s_(nCells_ + 2),
-    stencilStart_(nCells_ + 2),
-    stencil_(nCells_ + 2),
     p_(nCells_ + 2),
     m_(nCells_ + 2)
 {
@@ -31,22 +29,6 @@ Foam::hermiteCentreline::hermiteCentreline(const beam& b)
         s_[j] = (j - 0.5)*h_;
     }
     s_[nCells_ + 1] = nCells_*h_;
-
-    // Derivative at s_j of the quadratic through three consecutive nodes
-    // (Lagrange basis), centred where possible
-    forAll(s_, j)
-    {
-        const label start = min(max(j - 1, 0), nCells_ - 1);
-        stencilStart_[j] = start;
-        for (label k = 0; k < 3; ++k)
-        {
-            const scalar xk = s_[start + k];
-            const scalar xa = s_[start + (k + 1) % 3];
-            const scalar xb = s_[start + (k + 2) % 3];
-            stencil_[j][k] =
-                ((s_[j] - xa) + (s_[j] - xb))/((xk - xa)*(xk - xb));
-        }
-    }
 
     update(b);
 }
@@ -63,14 +45,14 @@ void Foam::hermiteCentreline::update(const beam& b)
     }
     p_[nCells_ + 1] = b.end(1).r;
 
-    forAll(m_, j)
+    // Tangent directors Lambda E1 (first column)
+    const vector E1(1, 0, 0);
+    m_[0] = b.end(0).Lambda & E1;
+    forAll(b.Lambda(), i)
     {
-        const label start = stencilStart_[j];
-        m_[j] =
-            stencil_[j][0]*p_[start]
-          + stencil_[j][1]*p_[start + 1]
-          + stencil_[j][2]*p_[start + 2];
+        m_[i + 1] = b.Lambda()[i] & E1;
     }
+    m_[nCells_ + 1] = b.end(1).Lambda & E1;
 }
 
 
@@ -142,34 +124,13 @@ void Foam::hermiteCentreline::evaluate(const scalar s, point& pt) const
     position(b, pt);
     const label k = b.k;
     const scalar D = b.D;
-    const scalar h00 = b.h[0], h10 = b.h[1], h01 = b.h[2], h11 = b.h[3];
-    const scalar d00 = b.d[0], d10 = b.d[1], d01 = b.d[2], d11 = b.d[3];
-
-    // Node weights: the nodes k, k+1 and the stencils of m_k, m_(k+1)
-    const label first =
-        min(k, min(stencilStart_[k], stencilStart_[k + 1]));
-    const label last =
-        max(k + 1, max(stencilStart_[k], stencilStart_[k + 1]) + 2);
-    pt.first = first;
-    pt.size = last - first + 1;
-    pt.N = Zero;
-    pt.dN = Zero;
-    pt.N[k - first] += h00;
-    pt.N[k + 1 - first] += h01;
-    pt.dN[k - first] += d00;
-    pt.dN[k + 1 - first] += d01;
-    for (label e = 0; e < 2; ++e)
-    {
-        const label j = k + e;
-        const scalar hj = D*(e == 0 ? h10 : h11);
-        const scalar dj = D*(e == 0 ? d10 : d11);
-        for (label c = 0; c < 3; ++c)
-        {
-            const label i = stencilStart_[j] + c - first;
-            pt.N[i] += hj*stencil_[j][c];
-            pt.dN[i] += dj*stencil_[j][c];
-        }
-    }
+    pt.first = k;
+    pt.size = 2;
+    pt.N = {b.h[0], b.h[2]};
+    pt.dN = {b.d[0], b.d[2]};
+    pt.T = {D*b.h[1], D*b.h[3]};
+    pt.dT = {D*b.d[1], D*b.d[3]};
+    pt.t = {m_[k], m_[k + 1]};
 }
 
 

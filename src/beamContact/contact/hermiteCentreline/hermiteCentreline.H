@@ -18,18 +18,22 @@ Description
 
     Nodes j = 0 .. N+1: the start end node, the N cell centres and the end
     node, at the reference arc lengths s_j = 0, h/2, 3h/2, ..., L - h/2, L
-    (h the cell length). The nodal tangents dr/ds are the derivatives of
-    the quadratic through the node and its two neighbours (one-sided at
-    the ends), so the curve is exact for quadratic centrelines and
-    segment k (between nodes k and k+1) is a fixed linear combination of
-    at most four nodes:
+    (h the cell length). The nodal tangents dr/ds are the current tangent
+    directors, t_j = Lambda_j E1 = Lambda_j Lambda0_j^T r0' (method.md
+    section 4; the rotation of the cell, or of the end face at the end
+    nodes), not scaled by the stretch. Segment k (between nodes k and k+1)
+    so depends on two nodes only, the positions and the rotations of two
+    cells (central-difference tangents would make it four):
 
-        r(s) = sum_i N_i(s) p_i,   r' = sum_i N_i'(s) p_i,   ...
+        r(s) = sum_i N_i(s) p_i + T_i(s) t_i,   r' = sum_i N_i' p_i + T_i' t_i
 
-    The weights N_i are C1 in s, sum to 1 and reproduce s (sum N_i s_i =
-    s): a force spread over the nodes with them keeps its resultant and its
-    moment, and moves smoothly with the point s. The cell parameter of the
-    paper is xi = (s - s_C)/(h/2) in [-1, 1] of the cell containing s.
+    with N the Hermite position weights (they sum to 1) and T = D h10, D h11
+    the tangent weights (D the segment's length in s). A variation of node
+    i moves the point by N_i dp_i + T_i (dpsi_i x t_i): a force F at the
+    point is carried by the node forces N_i F and couples T_i t_i x F,
+    which keep its resultant and its moment r(s) x F, and move smoothly
+    with s. The cell parameter of the paper is xi = (s - s_C)/(h/2) in
+    [-1, 1] of the cell containing s.
 
 SourceFiles
     hermiteCentreline.C
@@ -59,18 +63,24 @@ class hermiteCentreline
 {
 public:
 
+    //- Most nodes a point depends on
+    static const label maxNodes = 2;
+
     //- A point of the curve with the weights of the nodes it depends on
     struct point
     {
         //- Position and derivatives with respect to s
         vector r, dr, ddr;
 
-        //- First node and number of nodes (<= 4) of the weights
+        //- First node and number of nodes (<= 2) of the weights
         label first, size;
 
-        //- Weights of the nodes first .. first+size-1 and their
-        //- derivatives with respect to s
-        FixedList<scalar, 4> N, dN;
+        //- Position and tangent weights of the nodes first ..
+        //- first+size-1 and their derivatives with respect to s
+        FixedList<scalar, maxNodes> N, dN, T, dT;
+
+        //- Tangents t of those nodes
+        FixedList<vector, maxNodes> t;
     };
 
 
@@ -84,10 +94,6 @@ private:
 
         //- Node parameters s_j (nCells + 2)
         scalarField s_;
-
-        //- Tangent stencils: m_j = sum_k c_j[k] p_(start_j + k)
-        labelList stencilStart_;
-        List<FixedList<scalar, 3>> stencil_;
 
         //- Current node positions and tangents
         vectorField p_;
@@ -156,8 +162,8 @@ public:
         //- Position, derivatives and node weights at s (in [0, L])
         void evaluate(const scalar s, point& pt) const;
 
-        //- Position and derivatives only (pt.first, size, N, dN are left
-        //- as they are), for the iterations of a closest-point search
+        //- Position and derivatives only (the weights are left as they
+        //- are), for the iterations of a closest-point search
         void geometry(const scalar s, point& pt) const;
 
         //- Bounding box of segment k (the hull of its Bezier points)

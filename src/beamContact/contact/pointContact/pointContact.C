@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pointContact.H"
+#include "rotationTools.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -133,12 +134,16 @@ bool Foam::pointContact::closestPoints
 
 void Foam::pointContact::trim(hermiteCentreline::point& pt)
 {
+    const auto unused = [&pt](const label i)
+    {
+        return pt.N[i] == 0 && pt.T[i] == 0;
+    };
     label lo = 0, hi = pt.size;
-    while (lo < hi - 1 && pt.N[lo] == 0)
+    while (lo < hi - 1 && unused(lo))
     {
         ++lo;
     }
-    while (hi - 1 > lo && pt.N[hi - 1] == 0)
+    while (hi - 1 > lo && unused(hi - 1))
     {
         --hi;
     }
@@ -146,6 +151,9 @@ void Foam::pointContact::trim(hermiteCentreline::point& pt)
     {
         pt.N[i - lo] = pt.N[i];
         pt.dN[i - lo] = pt.dN[i];
+        pt.T[i - lo] = pt.T[i];
+        pt.dT[i - lo] = pt.dT[i];
+        pt.t[i - lo] = pt.t[i];
     }
     pt.first += lo;
     pt.size = hi - lo;
@@ -191,11 +199,17 @@ void Foam::pointContact::evaluate
     {
         W[i] = a.N[i];
         dW[i] = a.dN[i];
+        T[i] = a.T[i];
+        dT[i] = a.dT[i];
+        t[i] = a.t[i];
     }
     for (label k = 0; k < b.size; ++k)
     {
         W[a.size + k] = -b.N[k];
         dW[a.size + k] = -b.dN[k];
+        T[a.size + k] = -b.T[k];
+        dT[a.size + k] = -b.dT[k];
+        t[a.size + k] = b.t[k];
     }
 }
 
@@ -203,7 +217,9 @@ void Foam::pointContact::evaluate
 void Foam::pointContact::sensitivities
 (
     FixedList<vector, maxNodes>& dsdp,
-    FixedList<vector, maxNodes>& dudp
+    FixedList<vector, maxNodes>& dsdpsi,
+    FixedList<vector, maxNodes>& dudp,
+    FixedList<vector, maxNodes>& dudpsi
 ) const
 {
     // The closest-point conditions: H (ds, du) = -(b1, b2) for
@@ -229,11 +245,19 @@ void Foam::pointContact::sensitivities
     }
     for (label j = 0; j < nNodes; ++j)
     {
+        // Variations of q1 = D . r_A' and q2 = D . r_B' with p_j, psi_j
+        // (a . (dpsi x t) = dpsi . (t x a))
         const bool onA = (j < a.size);
-        const vector b1 = W[j]*a.dr + (onA ? dW[j]*D : Zero);
-        const vector b2 = W[j]*b.dr - (onA ? Zero : dW[j]*D);
-        dsdp[j] = -(Hi[0][0]*b1 + Hi[0][1]*b2);
-        dudp[j] = -(Hi[1][0]*b1 + Hi[1][1]*b2);
+        const vector b1p = W[j]*a.dr + (onA ? dW[j]*D : Zero);
+        const vector b2p = W[j]*b.dr - (onA ? Zero : dW[j]*D);
+        const vector b1psi =
+            T[j]*(t[j] ^ a.dr) + (onA ? dT[j]*(t[j] ^ D) : Zero);
+        const vector b2psi =
+            T[j]*(t[j] ^ b.dr) - (onA ? Zero : dT[j]*(t[j] ^ D));
+        dsdp[j] = -(Hi[0][0]*b1p + Hi[0][1]*b2p);
+        dudp[j] = -(Hi[1][0]*b1p + Hi[1][1]*b2p);
+        dsdpsi[j] = -(Hi[0][0]*b1psi + Hi[0][1]*b2psi);
+        dudpsi[j] = -(Hi[1][0]*b1psi + Hi[1][1]*b2psi);
     }
 }
 
@@ -256,6 +280,7 @@ void Foam::pointContact::forces
     for (label i = 0; i < nNodes; ++i)
     {
         Fnode[i] = W[i]*F;
+        Cnode[i] = T[i]*(t[i] ^ F);
     }
     if (!jac)
     {
@@ -266,36 +291,53 @@ void Foam::pointContact::forces
     const tensor dd(d*d);
     const tensor K = df*dd + f/(sigma*max(dist, VSMALL))*(tensor::I - dd);
 
-    FixedList<vector, maxNodes> dsdp, dudp;
-    sensitivities(dsdp, dudp);
-    FixedList<tensor, maxNodes> dF;
+    FixedList<vector, maxNodes> dsdp, dsdpsi, dudp, dudpsi;
+    sensitivities(dsdp, dsdpsi, dudp, dudpsi);
+    FixedList<tensor, maxNodes> dFp, dFpsi;
     for (label j = 0; j < nNodes; ++j)
     {
-        const tensor dD = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
-        dF[j] = K & dD;
+        const tensor dDp = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
+        const tensor dDpsi =
+            -T[j]*rotation::spin(t[j]) + a.dr*dsdpsi[j] - b.dr*dudpsi[j];
+        dFp[j] = K & dDp;
+        dFpsi[j] = K & dDpsi;
     }
     for (label i = 0; i < min(nRows, nNodes); ++i)
     {
-        const FixedList<vector, maxNodes>& dparam =
-            (i < a.size) ? dsdp : dudp;
+        const bool onA = (i < a.size);
+        const FixedList<vector, maxNodes>& dparamp = onA ? dsdp : dudp;
+        const FixedList<vector, maxNodes>& dparampsi = onA ? dsdpsi : dudpsi;
+        const tensor tx(T[i]*rotation::spin(t[i]));
+        const vector dTtF(dT[i]*(t[i] ^ F));
         for (label j = 0; j < nNodes; ++j)
         {
-            dFnode[i][j] = W[i]*dF[j] + dW[i]*(F*dparam[j]);
+            nodeBlock& B = dNode[i][j];
+            B.Fp = W[i]*dFp[j] + dW[i]*(F*dparamp[j]);
+            B.Fpsi = W[i]*dFpsi[j] + dW[i]*(F*dparampsi[j]);
+            B.Cp = (tx & dFp[j]) + dTtF*dparamp[j];
+            B.Cpsi = (tx & dFpsi[j]) + dTtF*dparampsi[j];
         }
+        // The couple turns with its tangent: d(t x F) = [F]x [t]x dpsi
+        dNode[i][i].Cpsi += rotation::spin(F) & tx;
     }
 }
 
 
-void Foam::pointContact::gapGradient(FixedList<vector, maxNodes>& dg) const
+void Foam::pointContact::gapGradient
+(
+    FixedList<vector, maxNodes>& dgdp,
+    FixedList<vector, maxNodes>& dgdpsi
+) const
 {
     // dg = d . dD (g = sigma |D| - R_A - R_B)
-    FixedList<vector, maxNodes> dsdp, dudp;
-    sensitivities(dsdp, dudp);
+    FixedList<vector, maxNodes> dsdp, dsdpsi, dudp, dudpsi;
+    sensitivities(dsdp, dsdpsi, dudp, dudpsi);
     const scalar da = d & a.dr;
     const scalar db = d & b.dr;
     for (label j = 0; j < nNodes; ++j)
     {
-        dg[j] = W[j]*d + da*dsdp[j] - db*dudp[j];
+        dgdp[j] = W[j]*d + da*dsdp[j] - db*dudp[j];
+        dgdpsi[j] = T[j]*(t[j] ^ d) + da*dsdpsi[j] - db*dudpsi[j];
     }
 }
 

@@ -34,21 +34,26 @@ Description
     iterate whose centrelines have crossed keeps being pushed back.
 
     Force F = f(g) d on A and -F on B (Eq. 16), f from the constraint law.
-    It is spread over the curve nodes with the Hermite weights,
-    F_i = N_i(s) F on the nodes of A and -M_k(u) F on those of B: smooth in
-    the contact point (no jump when it crosses a cell face, where the
-    paper's force on the containing cell with its moment m_c jumps), with
-    the resultant F and the moment r_A(s) x F of the force at the point.
+    It is carried by the curve nodes as the Hermite curve carries the point
+    (hermiteCentreline): node forces W_j F and couples T_j t_j x F, with
+    W_j, T_j the position and tangent weights, negated on B. This is smooth
+    in the contact point (no jump when it crosses a cell face, where the
+    paper's force on the containing cell with its moment m_c jumps), keeps
+    the resultant F and the moment r_A(s) x F of the force at the point,
+    and couples the two cells of each segment only.
 
-    Linearisation with respect to the node positions p_j (all of A and B):
-    the closest-point conditions give H (ds, du) = -(b1, b2) with H the
-    matrix of Eq. 23, b1 = sum_j (W_j r_A' + [j in A] W_j' D) . dp_j,
-    b2 = sum_j (W_j r_B' - [j in B] W_j' D) . dp_j, W_j = N_j or -M_j.
+    Linearisation with respect to the node positions p_j and rotations
+    psi_j (dt_j = dpsi_j x t_j) of A and B: a node moves the points by
+    dr = W_j dp_j - T_j [t_j]x dpsi_j (and r' likewise with W_j', T_j').
+    The closest-point conditions give H (ds, du) = -(b1, b2) with H the
+    matrix of Eq. 23 and b1, b2 the variations of q1, q2 at fixed (s, u).
     Unlike the paper (which sets dw_xi = 0 in Eq. 22), the variation of the
     curve derivative with the nodes is kept, so the tangent is exact.
-    dD_j = W_j I + r_A' (x) ds/dp_j - r_B' (x) du/dp_j,
-    dF/dp_j = [f' d (x) d + f/(sigma |D|) (I - d (x) d)] dD_j,
-    dF_i/dp_j = W_i dF/dp_j + W_i' F (x) (ds or du)/dp_j.
+    dD = dr_A - dr_B + r_A' ds - r_B' du,
+    dF = [f' d (x) d + f/(sigma |D|) (I - d (x) d)] dD,
+    dF_i = W_i dF + W_i' F ds_i,  dC_i = T_i [t_i]x dF + T_i' (t_i x F) ds_i
+    + T_i [F]x [t_i]x dpsi_i, ds_i the variation of the parameter of the
+    curve of node i.
 
 SourceFiles
     pointContact.C
@@ -75,7 +80,14 @@ class pointContact
 public:
 
     //- Most nodes of the two curves a contact depends on
-    static const label maxNodes = 8;
+    static const label maxNodes = 2*hermiteCentreline::maxNodes;
+
+    //- Derivatives of the force and the couple of a node with respect to
+    //- the position and the rotation of a node
+    struct nodeBlock
+    {
+        tensor Fp, Fpsi, Cp, Cpsi;
+    };
 
 
     // Public Data (the result)
@@ -94,34 +106,40 @@ public:
         bool endA, endB;
 
         //- Nodes: the first a.size are those of A (from a.first), then
-        //- b.size of B (from b.first); weights W (N_i, -M_k), dW/ds or du
+        //- b.size of B (from b.first); position and tangent weights W, T
+        //- (those of A, negated on B), their derivatives dW, dT (d/ds or
+        //- d/du) and the node tangents t
         label nNodes;
-        FixedList<scalar, maxNodes> W, dW;
+        FixedList<scalar, maxNodes> W, dW, T, dT;
+        FixedList<vector, maxNodes> t;
 
-        //- Force F = f d on A, node forces and dF_i/dp_j
+        //- Force F = f d on A, node forces and couples and their
+        //- derivatives (row: the loaded node, column: the varied node)
         vector F;
-        FixedList<vector, maxNodes> Fnode;
-        FixedList<FixedList<tensor, maxNodes>, maxNodes> dFnode;
+        FixedList<vector, maxNodes> Fnode, Cnode;
+        FixedList<FixedList<nodeBlock, maxNodes>, maxNodes> dNode;
 
 
 private:
 
     // Private Member Functions
 
-        //- Drop the nodes of zero weight at either end of a point's
-        //- stencil. Only for a point whose parameter is held (a curve end,
-        //- a slave cell centre): its derivative weights dN enter nothing
-        //- then (ds/dp = 0), and the nodes of zero weight carry no force
-        //- and no stiffness; a held slave cell centre is a node, so one
-        //- node is left instead of four (fewer blocks, less fill)
+        //- Drop a node of zero weights at either end of a point's stencil.
+        //- Only for a point whose parameter is held (a curve end, a slave
+        //- cell centre): its derivative weights enter nothing then
+        //- (ds = 0), and a node of zero weights carries no force and no
+        //- stiffness; a held slave cell centre is a node, so one node is
+        //- left instead of two (fewer blocks, less fill)
         static void trim(hermiteCentreline::point& pt);
 
-        //- ds/dp_j and du/dp_j of the closest points (zero for a parameter
-        //- held at an end)
+        //- ds/dp_j, ds/dpsi_j, du/dp_j and du/dpsi_j of the closest points
+        //- (zero for a parameter held at an end)
         void sensitivities
         (
             FixedList<vector, maxNodes>& dsdp,
-            FixedList<vector, maxNodes>& dudp
+            FixedList<vector, maxNodes>& dsdpsi,
+            FixedList<vector, maxNodes>& dudp,
+            FixedList<vector, maxNodes>& dudpsi
         ) const;
 
 
@@ -165,11 +183,15 @@ public:
         //- Sine of the crossing angle of the tangents
         scalar sinAngle() const;
 
-        //- dg/dp_j of the gap with respect to the node positions
-        void gapGradient(FixedList<vector, maxNodes>& dg) const;
+        //- dg/dp_j and dg/dpsi_j of the gap
+        void gapGradient
+        (
+            FixedList<vector, maxNodes>& dgdp,
+            FixedList<vector, maxNodes>& dgdpsi
+        ) const;
 
-        //- Node forces for the force magnitude f and df/dg, and (if jac)
-        //- the derivatives of those of the first nRows nodes
+        //- Node forces and couples for the force magnitude f and df/dg,
+        //- and (if jac) the derivatives of those of the first nRows nodes
         void forces
         (
             const scalar f,
