@@ -142,14 +142,25 @@ void Foam::beamContactModel::addPair
         {
             continue;
         }
+        // Interior nodes move with their cell (Pw = Qpsi = I, Ppsi = 0,
+        // no arm): their blocks are the kernel's
+        const bool endRow = (r.end >= 0);
         const tensor armx(rotation::spin(r.arm));
         for (label m = 0; m < k.nNodes; ++m)
         {
             const pointContact::nodeBlock& K = k.dNode[n][m];
             const nodeMap& c = map[m];
+            beamSystem::block& B = system(r.cell, c.cell);
+            if (c.end < 0 && !endRow)
+            {
+                B.nw += K.Fp;
+                B.npsi += K.Fpsi;
+                B.mw += K.Cp;
+                B.mpsi += K.Cpsi;
+                continue;
+            }
             const tensor dFw = K.Fp & c.Pw;
             const tensor dFpsi = (K.Fp & c.Ppsi) + (K.Fpsi & c.Qpsi);
-            beamSystem::block& B = system(r.cell, c.cell);
             B.nw += dFw;
             B.npsi += dFpsi;
             B.mw += (armx & dFw) + (K.Cp & c.Pw);

@@ -287,38 +287,72 @@ void Foam::pointContact::forces
         return;
     }
 
-    // dF/dD: normal stiffness and rotation of the normal
-    const tensor dd(d*d);
-    const tensor K = df*dd + f/(sigma*max(dist, VSMALL))*(tensor::I - dd);
+    // dF/dD = K = k I + c d (x) d: normal stiffness and rotation of the
+    // normal; K r' and K [t]x = k [t]x + c d (x) (d x t) in closed form
+    const scalar k = f/(sigma*max(dist, VSMALL));
+    const scalar c = df - k;
+    const tensor K = k*tensor::I + c*(d*d);
+    const vector Ka = k*a.dr + (c*(d & a.dr))*d;
+    const vector Kb = k*b.dr + (c*(d & b.dr))*d;
 
     FixedList<vector, maxNodes> dsdp, dsdpsi, dudp, dudpsi;
     sensitivities(dsdp, dsdpsi, dudp, dudpsi);
     FixedList<tensor, maxNodes> dFp, dFpsi;
     for (label j = 0; j < nNodes; ++j)
     {
-        const tensor dDp = W[j]*tensor::I + a.dr*dsdp[j] - b.dr*dudp[j];
-        const tensor dDpsi =
-            -T[j]*rotation::spin(t[j]) + a.dr*dsdpsi[j] - b.dr*dudpsi[j];
-        dFp[j] = K & dDp;
-        dFpsi[j] = K & dDpsi;
+        // K dD, dD = W I - T [t]x + r_A' (x) ds - r_B' (x) du
+        dFp[j] = W[j]*K;
+        dFpsi[j] =
+            -T[j]*(k*rotation::spin(t[j]) + c*(d*(d ^ t[j])));
+        if (!endA)
+        {
+            dFp[j] += Ka*dsdp[j];
+            dFpsi[j] += Ka*dsdpsi[j];
+        }
+        if (!endB)
+        {
+            dFp[j] -= Kb*dudp[j];
+            dFpsi[j] -= Kb*dudpsi[j];
+        }
     }
     for (label i = 0; i < min(nRows, nNodes); ++i)
     {
         const bool onA = (i < a.size);
         const FixedList<vector, maxNodes>& dparamp = onA ? dsdp : dudp;
         const FixedList<vector, maxNodes>& dparampsi = onA ? dsdpsi : dudpsi;
+        const bool held = onA ? endA : endB;
+
+        // A node without a couple: tangent weight zero and its parameter
+        // held (a slave cell centre, a curve end)
+        const bool couple = (T[i] != 0) || (dT[i] != 0 && !held);
         const tensor tx(T[i]*rotation::spin(t[i]));
         const vector dTtF(dT[i]*(t[i] ^ F));
         for (label j = 0; j < nNodes; ++j)
         {
             nodeBlock& B = dNode[i][j];
-            B.Fp = W[i]*dFp[j] + dW[i]*(F*dparamp[j]);
-            B.Fpsi = W[i]*dFpsi[j] + dW[i]*(F*dparampsi[j]);
-            B.Cp = (tx & dFp[j]) + dTtF*dparamp[j];
-            B.Cpsi = (tx & dFpsi[j]) + dTtF*dparampsi[j];
+            B.Fp = W[i]*dFp[j];
+            B.Fpsi = W[i]*dFpsi[j];
+            if (!held)
+            {
+                B.Fp += dW[i]*(F*dparamp[j]);
+                B.Fpsi += dW[i]*(F*dparampsi[j]);
+            }
+            if (couple)
+            {
+                B.Cp = (tx & dFp[j]) + dTtF*dparamp[j];
+                B.Cpsi = (tx & dFpsi[j]) + dTtF*dparampsi[j];
+            }
+            else
+            {
+                B.Cp = Zero;
+                B.Cpsi = Zero;
+            }
         }
         // The couple turns with its tangent: d(t x F) = [F]x [t]x dpsi
-        dNode[i][i].Cpsi += rotation::spin(F) & tx;
+        if (couple)
+        {
+            dNode[i][i].Cpsi += rotation::spin(F) & tx;
+        }
     }
 }
 

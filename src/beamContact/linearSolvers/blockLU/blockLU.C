@@ -73,14 +73,15 @@ bool Foam::beamLinearSolvers::blockLU::factorise(const beamSystem& system)
             const label k = cols_[s];
             denseBlocks::multiply(&values_[36*s], &pivotInverse_[36*k], L);
             std::copy(L, L + 36, &values_[36*s]);
-
-            for (label t = diag_[k] + 1; t < rowStart_[k + 1]; ++t)
-            {
-                denseBlocks::subtractProduct
-                (
-                    L, &values_[36*t], &values_[36*slotOfColumn_[cols_[t]]]
-                );
-            }
+            rowUpdate_
+            (
+                L,
+                values_.data(),
+                cols_.cdata(),
+                slotOfColumn_.cdata(),
+                diag_[k] + 1,
+                rowStart_[k + 1]
+            );
         }
 
         for (label s = rowStart_[i]; s < rowStart_[i + 1]; ++s)
@@ -155,7 +156,8 @@ Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
     analysedEpoch_(-1),
     exact_(false),
     fellBack_(false),
-    analyses_(0)
+    analyses_(0),
+    rowUpdate_(denseBlocks::rowUpdateKernel())
 {}
 
 

@@ -14,9 +14,9 @@ Class
 Description
     Sparse direct LU factorisation in 6x6 blocks, one block row per cell.
 
-    The cells are ordered by minimum degree on the symmetrised block graph
-    (no fill for chains of cells; for beams coupled by contacts far less
-    fill than a Cuthill-McKee band); the fill-in pattern of the factors
+    The cells are ordered by approximate minimum degree (SuiteSparse AMD)
+    on the symmetrised block graph (no fill for chains of cells; for beams
+    coupled by contacts far less fill than a Cuthill-McKee band); the fill-in pattern of the factors
     (from the elimination tree) is kept while the blocks of the system fit
     in it within a load step (prepare()). The
     numeric factorisation is row-oriented block Gaussian elimination with
@@ -36,8 +36,7 @@ Usage
 SourceFiles
     blockLU.C
     blockLUAnalysis.C
-    denseBlocks.H
-    minimumDegree.C
+    denseBlocks.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -47,6 +46,7 @@ SourceFiles
 #include "beamLinearSolver.H"
 #include "scalarList.H"
 #include "DynamicList.H"
+#include "denseBlocks.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,6 +115,9 @@ class blockLU
         //- Number of analyses so far
         label analyses_;
 
+        //- The 6x6 products of a row elimination, for this processor
+        const denseBlocks::rowUpdate rowUpdate_;
+
 
     // Private Member Functions
 
@@ -138,9 +141,10 @@ class blockLU
         //- row is filled with its blocks of the system (zero elsewhere)
         //- just before it is eliminated, while it is in the cache; false
         //- if a pivot block is singular.
-        //- Compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA; taken
-        //- where the processor has them), as is substitute(): the 6x6
-        //- block products are most of the time of a contact run
+        //- Its 6x6 products, most of the time of a contact run, are
+        //- rowUpdate_; the rest is compiled twice, for x86-64 and for
+        //- x86-64-v3 (AVX2, FMA; taken where the processor has them), as is
+        //- substitute()
         __attribute__((target_clones("arch=x86-64-v3", "default")))
         bool factorise(const beamSystem& system);
 

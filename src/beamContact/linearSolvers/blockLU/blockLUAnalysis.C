@@ -10,18 +10,64 @@ License
     under the GNU General Public License version 3 or later.
 
 Description
-    The symbolic part of blockLU: minimum-degree order, fill-in pattern,
+    The symbolic part of blockLU: approximate-minimum-degree order, fill-in pattern,
     the slot of each block of the system, and when an analysis is kept.
 
 \*---------------------------------------------------------------------------*/
 
 #include "blockLU.H"
-#include "minimumDegree.H"
+#include "error.H"
 #include "labelList.H"
 #include "ListOps.H"
 
 #include <vector>
 #include <algorithm>
+#include <type_traits>
+
+#include <suitesparse/amd.h>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The approximate-minimum-degree order (SuiteSparse AMD; Amestoy, Davis
+//- and Duff 1996) of a symmetric graph given by sorted neighbour lists
+Foam::labelList approximateMinimumDegree(const Foam::labelListList& adjacent)
+{
+    using namespace Foam;
+    static_assert
+    (
+        std::is_same<label, int32_t>::value,
+        "amd_order takes 32-bit indices"
+    );
+    const label n = adjacent.size();
+    labelList start(n + 1, 0);
+    forAll(adjacent, c)
+    {
+        start[c + 1] = start[c] + adjacent[c].size();
+    }
+    labelList index(start[n]);
+    forAll(adjacent, c)
+    {
+        std::copy(adjacent[c].begin(), adjacent[c].end(), &index[start[c]]);
+    }
+    labelList order(n);
+    const int status = amd_order
+    (
+        n, start.cdata(), index.cdata(), order.data(), nullptr, nullptr
+    );
+    if (status != AMD_OK)
+    {
+        FatalErrorInFunction
+            << "SuiteSparse amd_order failed with status " << status
+            << " on a graph of " << n << " cells" << exit(FatalError);
+    }
+    return order;
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -53,7 +99,7 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         }
     }
 
-    order_ = minimumDegree(cellCells);
+    order_ = approximateMinimumDegree(cellCells);
     labelList& rank = rank_;
     rank.setSize(n);
     forAll(order_, i)
