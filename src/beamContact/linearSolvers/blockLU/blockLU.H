@@ -19,13 +19,13 @@ Description
     coupled by contacts far less fill than a Cuthill-McKee band); the
     fill-in pattern of the factors (from the elimination tree) is kept
     while the blocks of the system fit in it within a load step
-    (prepare()). The numeric factorisation is row-oriented block Gaussian elimination with
-    partial pivoting inside each 6x6 diagonal block (no pivoting between
-    cells), so it suits the beam tangent, whose diagonal blocks carry the
-    cell's own stiffness. Should a pivot block be singular, the system is
-    solved by sparseLU (Eigen's SparseLU, pivoting across cells) instead,
-    with a warning the first time; solve() returns false only if that
-    fails too.
+    (prepare()). The numeric factorisation is row-oriented block Gaussian
+    elimination with partial pivoting inside each 6x6 diagonal block (no
+    pivoting between cells), so it suits the beam tangent, whose diagonal
+    blocks carry the cell's own stiffness. Should a pivot block be
+    singular, the system is solved by sparseLU (Eigen's SparseLU, pivoting
+    across cells) instead, with a warning the first time; solve() returns
+    false only if that fails too.
 
 Usage
     In the newton dictionary of system/fvSolution:

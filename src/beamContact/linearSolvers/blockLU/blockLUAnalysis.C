@@ -10,8 +10,9 @@ License
     under the GNU General Public License version 3 or later.
 
 Description
-    The symbolic part of blockLU: approximate-minimum-degree order, fill-in pattern,
-    the slot of each block of the system, and when an analysis is kept.
+    The symbolic part of blockLU: approximate-minimum-degree order, fill-in
+    pattern, the slot of each block of the system, and when an analysis is
+    kept.
 
 \*---------------------------------------------------------------------------*/
 

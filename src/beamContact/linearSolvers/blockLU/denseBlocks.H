@@ -171,7 +171,7 @@ namespace denseBlocks
     //- column cols[t] (slot slotOfColumn[cols[t]]) -= L U_t, with
     //- U_t = values + 36 t. The 6x6 products are most of the time of a
     //- factorisation.
-    typedef void (*rowUpdate)
+    typedef void rowUpdateFunction
     (
         const scalar* L,
         scalar* values,
@@ -180,30 +180,15 @@ namespace denseBlocks
         const label begin,
         const label end
     );
+    typedef rowUpdateFunction* rowUpdate;
 
     //- The row update with subtractProduct (any processor)
-    void rowUpdatePortable
-    (
-        const scalar* L,
-        scalar* values,
-        const label* cols,
-        const label* slotOfColumn,
-        const label begin,
-        const label end
-    );
+    rowUpdateFunction rowUpdatePortable;
 
     //- The row update with AVX2 and FMA (the rows of U_t held in
     //- registers; 1.7 times faster on the 2-core AMD EPYC); only where the
     //- processor has them
-    void rowUpdateAvx2
-    (
-        const scalar* L,
-        scalar* values,
-        const label* cols,
-        const label* slotOfColumn,
-        const label begin,
-        const label end
-    );
+    rowUpdateFunction rowUpdateAvx2;
 
     //- The row update for this processor: rowUpdateAvx2 where it can run,
     //- else rowUpdatePortable
