@@ -41,10 +41,10 @@ Description
     of a cell length), so a contact found from several segment pairs, on a
     cell face or on a segment end, is counted once.
 
-    Force on the cells: the node forces of pointContact go to the cells
-    whose centres they are; a force on an end node goes to the end cell
-    with its moment (r_b - r_C) x F_i, linearised through the end node's
-    derivatives (beam::endNode).
+    Force on the cells: the node forces and couples of pointContact go to
+    the cells whose centres they are; those on an end node go to the end
+    cell with the moment (r_b - r_C) x F_i, linearised through the end
+    node's derivatives (beam::endNode).
 
     Pass-through: when a converged step leaves a tracked pair with its
     centrelines on the other side of the normal of the last step, the
@@ -134,6 +134,7 @@ SourceFiles
 #include "beamContactLaw.H"
 #include "hermiteCentreline.H"
 #include "pointContact.H"
+#include "contactPair.H"
 #include "multiplierStencil.H"
 #include "OFstream.H"
 #include "Time.H"
@@ -152,36 +153,6 @@ namespace Foam
 class beamContactModel
 {
 public:
-
-    //- A tracked pair of closest points: a point contact of beams A and B,
-    //- or a line contact of the slave cell centre s of A with master B
-    struct contactPair
-    {
-        //- Line contact (else point contact)?
-        bool line;
-
-        label beamA, beamB;
-
-        //- Closest points (reference arc lengths on A and B)
-        scalar s, u;
-
-        //- Normal of the last converged step (the side of A)
-        vector normal;
-
-        //- Multiplier (augmented Lagrangian)
-        scalar lambda;
-
-        bool active;
-
-        //- Were the closest points found in the last evaluation?
-        bool valid;
-
-        //- Has a convergence check of this step switched the (penalty)
-        //- pair on or off? (It is then not released again: the active set
-        //- cannot cycle)
-        bool switched;
-    };
-
 
     //- Slave cells of tracked line contacts: (slave beam, master beam,
     //- slave cell)

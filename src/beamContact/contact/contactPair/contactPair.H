@@ -1,0 +1,71 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::contactPair
+
+Description
+    A contact tracked by beamContactModel: its kind, beams, closest points,
+    side, multiplier and state. An aggregate, initialised as
+    {line, beamA, beamB, s, u, normal, lambda, active, valid, switched}.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactPair_H
+#define contactPair_H
+
+#include "label.H"
+#include "scalar.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- A tracked pair of closest points: a point contact of beams A and B,
+//- or a line contact of the slave cell centre s of A with master B
+struct contactPair
+{
+    //- Line contact (else point contact)?
+    bool line;
+
+    label beamA, beamB;
+
+    //- Closest points (reference arc lengths on A and B)
+    scalar s, u;
+
+    //- Normal of the last converged step (the side of A)
+    vector normal;
+
+    //- Multiplier (augmented Lagrangian)
+    scalar lambda;
+
+    bool active;
+
+    //- Were the closest points found in the last evaluation?
+    bool valid;
+
+    //- Has a convergence check of this step switched the (penalty)
+    //- pair on or off? (It is then not released again: the active set
+    //- cannot cycle)
+    bool switched;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
