@@ -266,17 +266,7 @@ bool Foam::beamContactModel::readState(const Time& runTime)
             }
         );
     }
-
-    // The kernels of the state read; the closest points stay as written,
-    // where the straight run's next evaluation starts from (an evaluation
-    // can move them in the last bits)
-    stored_ = pairs_;
     evaluate();
-    forAll(pairs_, i)
-    {
-        pairs_[i].s = stored_[i].s;
-        pairs_[i].u = stored_[i].u;
-    }
     stored_ = pairs_;
     return true;
 }

@@ -111,6 +111,13 @@ bool Foam::pointContact::closestPoints
 
         if (mag(s - sOld) < 1e-13*hA && mag(u - uOld) < 1e-13*hB)
         {
+            // Converged: the points where the conditions were evaluated,
+            // so that converged points are returned unchanged (repeated
+            // evaluations of a state agree to the last bit, as a restart
+            // needs; the last step is below round-off anyway)
+            s = sOld;
+            u = uOld;
+
             // A minimum of |D|^2 over the free parameters (not a saddle)
             const scalar m00 = H[0][0], m11 = -H[1][1], m01 = H[0][1];
             if (endA && endB)
