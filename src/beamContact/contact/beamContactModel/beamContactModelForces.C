@@ -48,15 +48,8 @@ void Foam::beamContactModel::evaluatePair(const label i)
       ? (k.sinAngle() <= sinLineKeep_)
       : (k.sinAngle() >= sinPointKeep_);
 
-    // Forces of the current geometry (for the output; addPair adds the
-    // derivatives)
-    const scalar LC = p.line ? curves_[p.beamA].cellLength() : 1;
-    k.forces
-    (
-        LC*law(p).force(k.gap, p.lambda),
-        LC*law(p).stiffness(k.gap, p.lambda),
-        false
-    );
+    // The forces follow in addPair, for the active pairs only (every
+    // evaluation is followed by addTo, which the output reads them from)
 }
 
 
