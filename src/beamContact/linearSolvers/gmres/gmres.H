@@ -16,10 +16,11 @@ Description
     GMRES without restarts for a small dense system A x = b of which only
     products are known: modified Gram-Schmidt, Givens rotations, x from
     x = 0. Stops when the residual norm is at most target, after maxIter
-    products, or at a breakdown (the Krylov space holds the solution).
-    Returns false if a product is not finite or the Hessenberg matrix is
-    singular. The nested multiplier update solves S dlambda = -g with it
-    (beamContactModelMultipliers.C).
+    products, or at a breakdown (what is left of a product after its
+    orthogonalisation is below 1e-14 of it: the Krylov space holds the
+    solution). Returns false if a product is not finite or the Hessenberg
+    matrix is singular. The nested multiplier update solves its step with
+    it (beamContactModelMultiplierStep.C).
 
     The operator is called as A(v, w) with scalarField v and w, and sets w
     to A v.

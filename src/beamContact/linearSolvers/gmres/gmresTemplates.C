@@ -48,19 +48,43 @@ bool Foam::gmres
     for (; k < m; ++k)
     {
         // Arnoldi: w = A V_k orthogonalised against V_0 .. V_k
+        // (plain loops: no temporary fields in the inner products)
         A(V[k], w);
+        const scalar wNorm = ::sqrt(sumSqr(w));
         scalarList& h = H[k];
+        const label n = w.size();
         for (label i = 0; i <= k; ++i)
         {
-            h[i] = sum(w*V[i]);
-            w -= h[i]*V[i];
+            const scalarField& Vi = V[i];
+            // (four partial sums, which the compiler can vectorise)
+            scalar d4[4] = {0, 0, 0, 0};
+            label j = 0;
+            for (; j + 3 < n; j += 4)
+            {
+                d4[0] += w[j]*Vi[j];
+                d4[1] += w[j + 1]*Vi[j + 1];
+                d4[2] += w[j + 2]*Vi[j + 2];
+                d4[3] += w[j + 3]*Vi[j + 3];
+            }
+            for (; j < n; ++j)
+            {
+                d4[0] += w[j]*Vi[j];
+            }
+            const scalar d = (d4[0] + d4[1]) + (d4[2] + d4[3]);
+            for (j = 0; j < n; ++j)
+            {
+                w[j] -= d*Vi[j];
+            }
+            h[i] = d;
         }
         h[k + 1] = ::sqrt(sumSqr(w));
         if (!std::isfinite(h[k + 1]))
         {
             return false;
         }
-        const bool breakdown = !(h[k + 1] > 0);
+        // (what is left of A V_k at round-off: the space holds the
+        // solution)
+        const bool breakdown = !(h[k + 1] > 1e-14*wNorm);
         if (!breakdown)
         {
             V[k + 1] = w/h[k + 1];
@@ -106,7 +130,11 @@ bool Foam::gmres
     }
     for (label i = 0; i < k; ++i)
     {
-        x += y[i]*V[i];
+        const scalarField& Vi = V[i];
+        forAll(x, j)
+        {
+            x[j] += y[i]*Vi[j];
+        }
     }
     return std::isfinite(sum(mag(x)));
 }
