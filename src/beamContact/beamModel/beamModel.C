@@ -247,7 +247,16 @@ Foam::beamSystem& Foam::beamModel::assemble
     const label iteration
 )
 {
-    system_.reset();
+    // (residuals only: the blocks keep the tangent of the last Newton
+    // iteration, which the nested multiplier update reads)
+    if (jac)
+    {
+        system_.reset();
+    }
+    else
+    {
+        system_.resetResiduals();
+    }
     for (beam& b : beams_)
     {
         b.assemble(t, system_, jac, tPrescribed);
@@ -276,18 +285,30 @@ bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
     {
         return false;
     }
-    if (contact_->updateActiveSet(true))
+
+    // The active set, then the nested multiplier update; once more if the
+    // update did not trust itself to switch contacts (the law then
+    // switches them first)
+    for (label pass = 0; pass < 2; ++pass)
     {
-        return true;
-    }
-    List<vector> dw, dpsi;
-    if (contact_->updateMultipliersNested(solver, dw, dpsi))
-    {
-        if (dw.size())
+        if (contact_->updateActiveSet(true))
         {
-            correct(dw, dpsi);
+            return true;
         }
-        return true;
+        const bool switching = contact_->switching();
+        List<vector> dw, dpsi;
+        if (contact_->updateMultipliersNested(solver, system_, dw, dpsi))
+        {
+            if (dw.size())
+            {
+                correct(dw, dpsi);
+            }
+            return true;
+        }
+        if (switching == contact_->switching())
+        {
+            return false;
+        }
     }
     return false;
 }

@@ -35,10 +35,16 @@ Foam::beamSystem::beamSystem(const label nCells)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamSystem::reset()
+void Foam::beamSystem::resetResiduals()
 {
     Rn_ = Zero;
     Rm_ = Zero;
+}
+
+
+void Foam::beamSystem::reset()
+{
+    resetResiduals();
     for (block& b : blocks_)
     {
         b.nw = Zero;

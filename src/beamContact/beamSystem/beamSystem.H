@@ -106,6 +106,9 @@ public:
         //- Zero residuals and block values (keeps the pattern)
         void reset();
 
+        //- Zero the residuals only (the blocks keep the last tangent)
+        void resetResiduals();
+
         //- Remove the blocks not touched since the last reset
         void compact();
 

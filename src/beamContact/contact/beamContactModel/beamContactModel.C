@@ -178,6 +178,7 @@ Foam::beamContactModel::beamContactModel
     stored_(),
     updates_(0),
     stepUpdates_(0),
+    switchingTrusted_(true),
     timer_(),
     searchTime_(0),
     contactsFile_(),

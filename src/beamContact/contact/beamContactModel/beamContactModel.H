@@ -121,6 +121,7 @@ SourceFiles
     beamContactModelSearch.C
     beamContactModelActiveSet.C
     beamContactModelMultipliers.C
+    beamContactModelMultiplierStep.C
     beamContactModelIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -172,6 +173,15 @@ private:
         vector arm;
     };
 
+    //- Rows of the nested update: a kept contact (its gap closed), a
+    //- released active one switched off (no force; its penalty stiffness
+    //- in the tangent) or left on (dlambda = -lambda), and an inactive one
+    //- left open (dlambda = 0)
+    enum rowKind { kept, releasedSpring, releasedFixed, releasedFree };
+
+    //- Nested updates of a step that switch contacts
+    static const label switchingUpdates = 4;
+
 
     // Private Data
 
@@ -219,6 +229,9 @@ private:
         label updates_;
         label stepUpdates_;
 
+        //- May the nested updates of this step still switch contacts?
+        bool switchingTrusted_;
+
         //- Wall-clock seconds spent in search()
         mutable clockTime timer_;
         mutable scalar searchTime_;
@@ -230,6 +243,11 @@ private:
         //- Output files (opened at the first writeStep)
         autoPtr<OFstream> contactsFile_;
         autoPtr<OFstream> summaryFile_;
+
+        //- Nested update: the tangent with raised penalties and its
+        //- solver (the preconditioner)
+        autoPtr<beamSystem> stiffSystem_;
+        autoPtr<beamLinearSolver> stiffSolver_;
 
 
     // Private Member Functions
@@ -270,18 +288,82 @@ private:
             multiplierStencil& S
         ) const;
 
-        //- Nested update: the multiplier changes that close the gaps g of
-        //- the pairs due (of the given stencil) to first order (GMRES on
-        //- dg/dlambda, each product a substitution with the factorised
-        //- tangent); false if GMRES broke down
+        //- Does the nested update switch the contacts of law L (else
+        //- updateActiveSet does)?
+        bool nestedSwitching(const beamContactLaw& L) const
+        {
+            return
+                L.multipliers() && !L.insideNewton()
+             && switchingTrusted_
+             && updates_ < min(L.maxUpdates(), switchingUpdates);
+        }
+
+        //- The active state of pair p (with multipliers) at gap g by its
+        //- law, kept within the gap tolerance
+        bool activeByLaw(const contactPair& p, const scalar g) const;
+
+        //- Nested update: the linearised gap changes dg = S dlambda of
+        //- the contacts of the stencil, S = dg/dlambda (one substitution
+        //- with the factorised tangent)
+        void gapChanges
+        (
+            const multiplierStencil& stencil,
+            const scalarField& dLambda,
+            beamLinearSolver& solver,
+            scalarField& dg
+        ) const;
+
+        //- Nested update: the multiplier changes dlambda of the pairs due
+        //- (of the given stencil, rows of the given kinds) with
+        //- A dlambda = b to first order (A = S on the kept rows, S - 1/p_n
+        //- on those switched off, 1 on the others), by GMRES preconditioned
+        //- with the second tangent of stiffSolver (stiff = p' on its
+        //- stiffened rows) or, if null, p_n; false if GMRES broke down
         bool multiplierCorrection
         (
             const labelUList& due,
             const multiplierStencil& stencil,
-            const scalarField& g,
+            const labelUList& kind,
+            const scalarField& b,
             beamLinearSolver& solver,
+            beamLinearSolver* stiffSolver,
+            const scalarField& stiff,
             scalarField& dLambda
         ) const;
+
+        //- Nested update: the multiplier changes of the pairs due and the
+        //- kinds of their rows (switching contacts or not), from their
+        //- multipliers, gaps and penalties; false if GMRES broke down
+        bool multiplierStep
+        (
+            const bool switching,
+            const beamSystem& system,
+            beamLinearSolver& solver,
+            const labelUList& due,
+            const multiplierStencil& stencil,
+            const scalarField& lambda0,
+            const scalarField& g,
+            const scalarField& p,
+            labelList& kind,
+            scalarField& dLambda
+        );
+
+        //- Nested update: factorise the preconditioner's tangent for the
+        //- rows of the given kinds, with stiff = p' on its stiffened rows
+        //- (else 0); null if it has none or is singular
+        beamLinearSolver* stiffTangent
+        (
+            const beamSystem& system,
+            const labelUList& due,
+            const multiplierStencil& stencil,
+            const labelUList& kind,
+            const scalarField& p,
+            scalarField& stiff
+        );
+
+        //- The beams' stiffness against the gap of pair i at the shortest
+        //- wave of the slave cells (N/m^2 for line, N/m for point contact)
+        scalar shortWaveStiffness(const label i) const;
 
         //- Node j of beam bi: its cell, and for end nodes the end (else -1)
         void node
@@ -377,6 +459,13 @@ public:
         //- Does beam bi pair with any other beam (may contact hold it)?
         bool paired(const label bi) const;
 
+        //- May the nested updates of this step switch contacts (else
+        //- updateActiveSet does at the converged states)?
+        bool switching() const
+        {
+            return switchingTrusted_;
+        }
+
         //- Is the active set updated at every iteration?
         bool everyIteration() const
         {
@@ -401,6 +490,7 @@ public:
         bool updateMultipliersNested
         (
             beamLinearSolver& solver,
+            const beamSystem& system,
             List<vector>& dw,
             List<vector>& dpsi
         );

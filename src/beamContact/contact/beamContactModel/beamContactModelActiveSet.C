@@ -105,9 +105,22 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             changed = changed || p.active;
             continue;
         }
+        const beamContactLaw& L = law(p);
         bool active =
-            law(p).active(kernels_[i].gap, p.lambda)
-         || (p.active && !release);
+            L.active(kernels_[i].gap, p.lambda) || (p.active && !release);
+
+        // At a converged state the nested update decides the active state
+        // of its contacts (its first updates of a step), else a contact
+        // with multipliers keeps its state within the gap tolerance (it
+        // would otherwise cycle between the two states at the threshold)
+        if (release && nestedSwitching(L))
+        {
+            active = p.active;
+        }
+        else if (release && L.multipliers())
+        {
+            active = activeByLaw(p, kernels_[i].gap);
+        }
 
         // At a converged state a penalty pair that has switched once in
         // this step is not released again: a contact at the threshold (on:
@@ -116,7 +129,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         // contacts. A penetrating pair is always switched on. (With
         // multipliers the nested updates move the threshold: the set
         // follows them, up to maxUpdates.)
-        if (release && active != p.active && !law(p).multipliers())
+        if (release && active != p.active && !L.multipliers())
         {
             if (p.switched && !active)
             {
@@ -126,7 +139,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         }
         changed = changed || (active != p.active);
         p.active = active;
-        if (!active && law(p).multipliers())
+        if (!active && L.multipliers())
         {
             p.lambda = 0;
         }
@@ -242,6 +255,7 @@ void Foam::beamContactModel::storeState()
     newTooDeep_.clear();
     stepUpdates_ = updates_;
     updates_ = 0;
+    switchingTrusted_ = true;
 }
 
 
@@ -250,6 +264,7 @@ void Foam::beamContactModel::restoreState()
     pairs_ = stored_;
     newTooDeep_.clear();
     updates_ = 0;
+    switchingTrusted_ = true;
 }
 
 

@@ -16,108 +16,123 @@ Description
     gaps respond to multiplier changes dlambda as dg = S dlambda,
     S = G dx/dlambda, dx/dlambda = -J^-1 B (B the forces of unit
     multipliers, G = dg/dx the gap gradients, J the Newton tangent with the
-    penalty stiffness). The update solves S dlambda = -g. Eq. 35
-    (dlambda = -p_n g, i.e. S = 1/p_n, a rigid structure) contracts the gaps
-    only by K/(K + p_n) per update, K the stiffness of the structure at the
-    contact, which for a line of contacts between stiff beams is >> p_n in
-    its short-wave modes: hundreds of updates per step. S is dense (every
-    contact feels every other through the beams) but its products are
-    cheap: one substitution with the factorised tangent of the last Newton
-    iteration and the gap gradients. So S dlambda = -g is solved by GMRES
-    (right preconditioned by the Eq. 35 step p_n, so that it starts as
-    Eq. 35 would and mixed point and line contacts are scaled alike), never
-    forming S. The fixed point is the same, g = 0.
+    penalty stiffness). The update solves S dlambda = -g for the contacts
+    it keeps. Eq. 35 (dlambda = -p_n g, i.e. S = 1/p_n, a rigid structure)
+    contracts the gaps only by K/(K + p_n) per update, K the stiffness of
+    the structure at the contact, which for a line of contacts between
+    stiff beams is >> p_n in its short-wave modes: hundreds of updates per
+    step. The fixed point is the same, g = 0.
+
+    The first updates of a step also switch contacts (a primal-dual active
+    set method): an inactive contact penetrating beyond the tolerance is
+    switched on, an active one that the step would pull is switched off,
+    both within the same linearised step instead of one Newton solve each.
+    The linear solve of the step: beamContactModelMultiplierStep.C.
 
 \*---------------------------------------------------------------------------*/
 
 #include "beamContactModel.H"
-#include "gmres.H"
-
-#include <cmath>
+#include "bitSet.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::beamContactModel::multiplierStencils
+bool Foam::beamContactModel::activeByLaw
 (
-    const labelUList& due,
-    multiplierStencil& S
+    const contactPair& p,
+    const scalar g
 ) const
 {
-    FixedList<nodeMap, pointContact::maxNodes> map;
-    FixedList<vector, pointContact::maxNodes> dgdp, dgdpsi;
-    S.clear();
-    for (const label i : due)
-    {
-        const pointContact& k = kernels_[i];
-        const scalar LC =
-            pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
-        nodeMaps(i, map);
-        k.gapGradient(dgdp, dgdpsi);
-
-        for (label n = 0; n < nForcedNodes(i); ++n)
-        {
-            const vector Fn((LC*k.W[n])*k.d);
-            const vector Cn((LC*k.T[n])*(k.t[n] ^ k.d));
-            S.addForce(map[n].cell, Fn, (map[n].arm ^ Fn) + Cn);
-        }
-        for (label n = 0; n < k.nNodes; ++n)
-        {
-            // dg = dgdp . (Pw dw + Ppsi dpsi) + dgdpsi . Qpsi dpsi
-            const nodeMap& r = map[n];
-            S.addGap
-            (
-                r.cell,
-                dgdp[n] & r.Pw,
-                (dgdp[n] & r.Ppsi) + (dgdpsi[n] & r.Qpsi)
-            );
-        }
-        S.endContact();
-    }
+    // Within the gap tolerance a contact keeps its state: an inactive one
+    // is switched on beyond it, an active one off where its force is below
+    // that of a gap of the tolerance
+    const beamContactLaw& L = law(p);
+    return
+        p.active
+      ? L.active(g - L.gapTolerance(), p.lambda)
+      : L.active(g + L.gapTolerance(), p.lambda);
 }
 
 
-bool Foam::beamContactModel::multiplierCorrection
+bool Foam::beamContactModel::multiplierStep
 (
+    const bool switching,
+    const beamSystem& system,
+    beamLinearSolver& solver,
     const labelUList& due,
     const multiplierStencil& stencil,
+    const scalarField& lambda0,
     const scalarField& g,
-    beamLinearSolver& solver,
+    const scalarField& p,
+    labelList& kind,
     scalarField& dLambda
-) const
+)
 {
+    // Kept and released contacts until the set holds (the rules: see
+    // updateMultipliersNested)
     const label n = due.size();
-    dLambda.setSize(n);
-
-    // Preconditioner (the Eq. 35 step) and the residual to reach: a tenth
-    // of the smallest gap tolerance (the linearisation error of the
-    // structure is what remains)
-    scalarField step(n);
-    scalar target = GREAT;
+    scalarField b(n), stiff(n), dg;
+    bitSet flipped(n);
     forAll(due, j)
     {
-        const beamContactLaw& L = law(pairs_[due[j]]);
-        step[j] = L.penalty();
-        target = min(target, 0.1*L.gapTolerance());
+        const contactPair& q = pairs_[due[j]];
+        kind[j] =
+            !switching ? (q.active ? kept : releasedFree)
+          : activeByLaw(q, g[j]) ? kept
+          : q.active ? releasedSpring
+          : releasedFree;
     }
-
-    // GMRES on (S P) z = -g, dlambda = P z; each product one substitution
-    List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
-    const auto SP = [&](const scalarField& v, scalarField& w)
+    dLambda.clear();
+    for (label pass = 0; pass < 10; ++pass)
     {
-        Rn = Zero;
-        Rm = Zero;
-        stencil.forces(step*v, Rn, Rm);
-        solver.solveAgain(Rn, Rm, dw, dpsi);
-        stencil.gapChanges(dw, dpsi, w);
-    };
-    scalarField z;
-    label iterations = 0;
-    if (!gmres(SP, -g, target, label(60), z, iterations))
-    {
-        return false;
+        forAll(b, j)
+        {
+            b[j] =
+                kind[j] == kept ? -g[j]
+              : kind[j] == releasedSpring ? lambda0[j]/p[j] - g[j]
+              : kind[j] == releasedFixed ? -lambda0[j]/p[j]
+              : 0;
+        }
+        beamLinearSolver* stiffSolver =
+            stiffTangent(system, due, stencil, kind, p, stiff);
+        if
+        (
+            !multiplierCorrection
+            (
+                due, stencil, kind, b, solver, stiffSolver, stiff, dLambda
+            )
+        )
+        {
+            return false;
+        }
+        if (switching && kind.found(label(releasedSpring)))
+        {
+            gapChanges(stencil, dLambda, solver, dg);
+        }
+        bool changed = false;
+        forAll(due, j)
+        {
+            const bool release =
+                kind[j] == kept && lambda0[j] + dLambda[j] <= 0;
+            const bool keep =
+                kind[j] == releasedSpring && !flipped.test(j)
+             && g[j] + dg[j] < -law(pairs_[due[j]]).gapTolerance();
+            if (release || keep)
+            {
+                kind[j] =
+                    keep ? kept
+                  : !switching ? releasedFixed
+                  : pairs_[due[j]].active ? releasedSpring
+                  : releasedFree;
+                flipped.set(j);
+                changed = true;
+            }
+        }
+        if (!changed)
+        {
+            break;
+        }
     }
-    dLambda = step*z;
-    return std::isfinite(sum(mag(dLambda)));
+    return true;
 }
 
 
@@ -181,6 +196,7 @@ void Foam::beamContactModel::warnUpdates() const
 bool Foam::beamContactModel::updateMultipliersNested
 (
     beamLinearSolver& solver,
+    const beamSystem& system,
     List<vector>& dwPredicted,
     List<vector>& dpsiPredicted
 )
@@ -188,22 +204,36 @@ bool Foam::beamContactModel::updateMultipliersNested
     dwPredicted.clear();
     dpsiPredicted.clear();
 
-    // Contacts whose law has multipliers and whose gap is not yet within
-    // its tolerance (while updates are left)
+    // The contacts of the nested update: the active ones with multipliers
+    // and, while the update switches contacts, the inactive ones of their
+    // laws (updateActiveSet leaves their state to it). Due if a gap is
+    // beyond its tolerance or the law would switch a contact.
     bool insideDue = false;
     bool nestedDue = false;
+    bool switching = false;
+    DynamicList<label> due;
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
         const beamContactLaw& L = law(p);
-        if
-        (
-            p.active && p.valid && L.multipliers()
-         && mag(kernels_[i].gap) >= L.gapTolerance()
-         && updates_ < L.maxUpdates()
-        )
+        const scalar g = kernels_[i].gap;
+        if (!p.valid || !L.multipliers() || updates_ >= L.maxUpdates())
         {
-            (L.insideNewton() ? insideDue : nestedDue) = true;
+            continue;
+        }
+        if (L.insideNewton())
+        {
+            insideDue = insideDue || (p.active && mag(g) >= L.gapTolerance());
+            continue;
+        }
+        const bool switches = nestedSwitching(L);
+        switching = switching || switches;
+        if (p.active || switches)
+        {
+            due.append(i);
+            nestedDue = nestedDue
+             || (switches && activeByLaw(p, g) != p.active)
+             || (p.active && mag(g) >= L.gapTolerance());
         }
     }
     if (!nestedDue)
@@ -216,111 +246,109 @@ bool Foam::beamContactModel::updateMultipliersNested
         return insideDue;
     }
 
-    // The contacts with nested multipliers
-    DynamicList<label> due;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        const beamContactLaw& L = law(p);
-        if (p.active && p.valid && L.multipliers() && !L.insideNewton())
-        {
-            due.append(i);
-        }
-    }
-
-    // The Newton step on the multipliers, as an active-set method: a
-    // contact whose multiplier the step would make negative (its
-    // neighbours lift it) leaves the set with lambda = 0, and the step is
-    // solved again for the others, with the gap change of that release
-    scalarField dLambda;
-    labelList set(due);
-    DynamicList<label> released;
-    scalarField dgReleased(set.size(), 0);
-    // The stencil of all due (also that of the set before any release),
-    // of the kept set after a release, and of the released
-    multiplierStencil dueStencil, keptStencil, releasedStencil;
-    multiplierStencils(due, dueStencil);
-    const multiplierStencil* stencil = &dueStencil;
-    List<vector> Rn(beams_.nCells()), Rm(beams_.nCells()), dw, dpsi;
-    for (label pass = 0; pass < 10; ++pass)
-    {
-        scalarField g(set.size());
-        forAll(set, j)
-        {
-            g[j] = kernels_[set[j]].gap + dgReleased[j];
-        }
-        if (!multiplierCorrection(set, *stencil, g, solver, dLambda))
-        {
-            // Eq. 35 if GMRES broke down
-            forAll(set, j)
-            {
-                dLambda[j] = -law(pairs_[set[j]]).penalty()*g[j];
-            }
-            break;
-        }
-
-        DynamicList<label> kept;
-        const label nReleased = released.size();
-        forAll(set, j)
-        {
-            if (pairs_[set[j]].lambda + dLambda[j] > 0)
-            {
-                kept.append(set[j]);
-            }
-            else
-            {
-                released.append(set[j]);
-            }
-        }
-        if (released.size() == nReleased || kept.empty())
-        {
-            break;
-        }
-        set = kept;
-        multiplierStencils(set, keptStencil);
-        stencil = &keptStencil;
-
-        // Gap change of the kept contacts from the released multipliers
-        scalarField v(released.size());
-        forAll(released, j)
-        {
-            v[j] = -pairs_[released[j]].lambda;
-        }
-        Rn = Zero;
-        Rm = Zero;
-        multiplierStencils(released, releasedStencil);
-        releasedStencil.forces(v, Rn, Rm);
-        solver.solveAgain(Rn, Rm, dw, dpsi);
-        stencil->gapChanges(dw, dpsi, dgReleased);
-    }
-    scalarField lambda0(due.size());
+    // The Newton step on the multipliers, on the structure linearised at
+    // the converged state (its tangent with the penalty stiffness of the
+    // active contacts). A kept contact closes its gap, g + S dlambda = 0,
+    // and its force is mu = lambda + dlambda; one with mu <= 0 (its
+    // neighbours lift it) is released, and the step solved again, until
+    // the set holds. While the update switches contacts (a primal-dual
+    // active-set method):
+    // - an inactive contact beyond the tolerance is kept and switched on
+    //   (with g = 0 its penalty term adds nothing);
+    // - a released active one carries no force,
+    //   lambda + dlambda - p_n (g + S dlambda) = 0, and is switched off:
+    //   its force is zero in the linearised model as in the next Newton
+    //   solve (without its penalty stiffness); should the step close its
+    //   gap beyond the tolerance, it is kept again, once;
+    // - an inactive one not kept stays so, dlambda = 0.
+    // After switchingUpdates updates of a step, or once switching was not
+    // trusted (below), a released contact keeps its penalty and active
+    // state, dlambda = -lambda, and the set follows the law at the
+    // converged states, as for penalty laws, within the gap tolerance.
+    multiplierStencil stencil;
+    multiplierStencils(due, stencil);
+    const label n = due.size();
+    scalarField lambda0(n), g(n), p(n), dLambda;
+    labelList kind(n);
     forAll(due, j)
     {
-        lambda0[j] = pairs_[due[j]].lambda;
+        const contactPair& q = pairs_[due[j]];
+        lambda0[j] = q.lambda;
+        g[j] = kernels_[due[j]].gap;
+        p[j] = law(q).penalty();
     }
-    for (const label i : released)
+    bool solved = multiplierStep
+    (
+        switching, system, solver, due, stencil, lambda0, g, p, kind, dLambda
+    );
+
+    // Switching contacts off trusts the linearised structure. Where the
+    // step would switch off more than a tenth of the active contacts or
+    // move a gap by more than a tenth of a radius (a few contacts holding a
+    // soft structure), it is not taken: for the rest of the step the set
+    // follows the law at the converged states (beamModel::contactChanged
+    // asks for it first), and the updates do not switch
+    if (solved && switching)
     {
-        pairs_[i].lambda = 0;
-    }
-    forAll(set, j)
-    {
-        contactPair& p = pairs_[set[j]];
-        p.lambda = max(scalar(0), p.lambda + dLambda[j]);
+        scalarField dg;
+        gapChanges(stencil, dLambda, solver, dg);
+        label nActive = 0, nOff = 0;
+        bool trusted = true;
+        forAll(due, j)
+        {
+            const contactPair& q = pairs_[due[j]];
+            nActive += q.active;
+            nOff += kind[j] == releasedSpring;
+            trusted = trusted
+             && mag(dg[j]) <= 0.1*min
+                (
+                    beams_[q.beamA].section().radius(),
+                    beams_[q.beamB].section().radius()
+                );
+        }
+        if (!trusted || 10*nOff > nActive)
+        {
+            switchingTrusted_ = false;
+            return false;
+        }
     }
 
-    // The predictor of the next Newton solve: the structure's linear
-    // response to the multiplier change, dx = dx/dlambda dlambda (one more
-    // substitution), so that Newton starts where the step on the
-    // multipliers assumed the structure to be
-    scalarField change(due.size());
+    // The new multipliers and set, and the predictor of the next Newton
+    // solve: the structure's linear response to the multiplier change,
+    // dx = dx/dlambda dlambda (one more substitution), so that Newton
+    // starts where the step on the multipliers assumed the structure to be
+    // (Eq. 35 on the set of the law, without a predictor, if GMRES broke
+    // down)
+    scalarField change(n, scalar(0));
     forAll(due, j)
     {
-        change[j] = pairs_[due[j]].lambda - lambda0[j];
+        contactPair& q = pairs_[due[j]];
+        if (!solved)
+        {
+            if (switching)
+            {
+                q.active = law(q).active(g[j], q.lambda);
+            }
+            q.lambda = q.active ? max(scalar(0), q.lambda - p[j]*g[j]) : 0;
+            continue;
+        }
+        // (a contact switched off moves the structure with its dlambda,
+        // which makes its force zero in the linearised model)
+        q.lambda =
+            kind[j] == kept ? max(scalar(0), lambda0[j] + dLambda[j]) : 0;
+        change[j] =
+            kind[j] == releasedSpring ? dLambda[j] : q.lambda - lambda0[j];
+        if (kind[j] != releasedFixed)
+        {
+            q.active = kind[j] == kept;
+        }
     }
-    Rn = Zero;
-    Rm = Zero;
-    dueStencil.forces(change, Rn, Rm);
-    solver.solveAgain(Rn, Rm, dwPredicted, dpsiPredicted);
+    if (solved)
+    {
+        List<vector> Rn(beams_.nCells(), Zero), Rm(beams_.nCells(), Zero);
+        stencil.forces(change, Rn, Rm);
+        solver.solveAgain(Rn, Rm, dwPredicted, dpsiPredicted);
+    }
 
     ++updates_;
     return true;

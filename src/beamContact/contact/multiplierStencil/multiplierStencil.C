@@ -108,4 +108,33 @@ void Foam::multiplierStencil::gapChanges
 }
 
 
+void Foam::multiplierStencil::addProducts
+(
+    const scalarUList& c,
+    beamSystem& system
+) const
+{
+    forAll(c, j)
+    {
+        if (c[j] == 0)
+        {
+            continue;
+        }
+        for (label e = force_[j]; e < force_[j + 1]; ++e)
+        {
+            const vector cFn(c[j]*Fn_[e]);
+            const vector cMn(c[j]*Mn_[e]);
+            for (label f = gap_[j]; f < gap_[j + 1]; ++f)
+            {
+                beamSystem::block& B = system(forceCell_[e], gapCell_[f]);
+                B.nw -= cFn*Gw_[f];
+                B.npsi -= cFn*Gpsi_[f];
+                B.mw -= cMn*Gw_[f];
+                B.mpsi -= cMn*Gpsi_[f];
+            }
+        }
+    }
+}
+
+
 // ************************************************************************* //

@@ -31,6 +31,7 @@ SourceFiles
 #include "vectorList.H"
 #include "scalarField.H"
 #include "DynamicList.H"
+#include "beamSystem.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -93,6 +94,11 @@ public:
             List<vector>& Rn,
             List<vector>& Rm
         ) const;
+
+        //- Subtract c_j B_j G_j (the forces of unit multipliers times the
+        //- gap gradients) of each contact j from the blocks of a system:
+        //- the tangent's penalty stiffness raised by c_j
+        void addProducts(const scalarUList& c, beamSystem& system) const;
 
         //- Linearised gap changes for the corrections (dw, dpsi)
         void gapChanges
