@@ -106,12 +106,10 @@ Foam::newtonSolver::newtonSolver
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::newtonSolver::converged
+bool Foam::newtonSolver::residualSmall
 (
     const beamModel& model,
     const beamSystem& system,
-    const scalar dwNorm,
-    const scalar dpsiNorm,
     const scalar Lmax
 ) const
 {
@@ -136,7 +134,20 @@ bool Foam::newtonSolver::converged
             system.forceResidualNorm() <= relativeTolerance_*S
          && system.momentResidualNorm() <= relativeTolerance_*S*Lmax;
     }
+    return residual;
+}
 
+
+bool Foam::newtonSolver::converged
+(
+    const beamModel& model,
+    const beamSystem& system,
+    const scalar dwNorm,
+    const scalar dpsiNorm,
+    const scalar Lmax
+) const
+{
+    const bool residual = residualSmall(model, system, Lmax);
     if (correctionTolerance_ > 0)
     {
         return residual && max(dwNorm, dpsiNorm) < correctionTolerance_;
@@ -169,6 +180,7 @@ bool Foam::newtonSolver::solve
         Lmax = max(Lmax, b.length());
     }
 
+    bool confirm = false;
     for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
     {
         timer_.timeIncrement();
@@ -193,7 +205,21 @@ bool Foam::newtonSolver::solve
             return false;
         }
 
-        const bool solved = linearSolver_->solve(system, dw_, dpsi_);
+        // A residual already small after a full iteration is confirmed by
+        // the correction with the factors of that iteration (a modified
+        // Newton step, accurate to the square of the last correction),
+        // without factorising again
+        confirm = !confirm && iterations_ > 1
+         && residualSmall(model, system, Lmax);
+        bool solved = true;
+        if (confirm)
+        {
+            linearSolver_->solveAgain(system.Rn(), system.Rm(), dw_, dpsi_);
+        }
+        else
+        {
+            solved = linearSolver_->solve(system, dw_, dpsi_);
+        }
         solveTime_ += timer_.timeIncrement();
         if (!solved)
         {

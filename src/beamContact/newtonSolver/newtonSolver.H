@@ -130,6 +130,14 @@ class newtonSolver
 
     // Private Member Functions
 
+        //- Is the residual of the last assembly small?
+        bool residualSmall
+        (
+            const beamModel& model,
+            const beamSystem& system,
+            const scalar Lmax
+        ) const;
+
         //- Are the residual of the last assembly and the corrections
         //- (norms) small?
         bool converged
