@@ -314,26 +314,28 @@ private:
         ) const;
 
         //- Nested update: the multiplier changes dlambda of the pairs due
-        //- (of the given stencil, rows of the given kinds) with
-        //- A dlambda = b to first order (A = S on the kept rows, S - 1/p_n
-        //- on those switched off, 1 on the others), by GMRES preconditioned
-        //- with the second tangent of stiffSolver (stiff = p' on its
-        //- stiffened rows) or, if null, p_n; false if GMRES broke down
+        //- (of the given stencil, rows of the given kinds, multipliers
+        //- lambda0, gaps g) and the gap changes dg = S dlambda, solved as
+        //- S' mu on the kept rows with the factorised tangent stiff (J',
+        //- penalties Dp; D those of J): dlambda = mu + (D - Dp) dg. False
+        //- if GMRES broke down
         bool multiplierCorrection
         (
             const labelUList& due,
             const multiplierStencil& stencil,
             const labelUList& kind,
-            const scalarField& b,
-            beamLinearSolver& solver,
-            beamLinearSolver* stiffSolver,
-            const scalarField& stiff,
-            scalarField& dLambda
+            const scalarField& lambda0,
+            const scalarField& g,
+            const scalarField& D,
+            const scalarField& Dp,
+            beamLinearSolver& stiff,
+            scalarField& dLambda,
+            scalarField& dg
         ) const;
 
-        //- Nested update: the multiplier changes of the pairs due and the
-        //- kinds of their rows (switching contacts or not), from their
-        //- multipliers, gaps and penalties; false if GMRES broke down
+        //- Nested update: the multiplier changes of the pairs due, their
+        //- gap changes and the kinds of their rows (switching contacts or
+        //- not), from their multipliers and gaps; false if a solve failed
         bool multiplierStep
         (
             const bool switching,
@@ -343,22 +345,21 @@ private:
             const multiplierStencil& stencil,
             const scalarField& lambda0,
             const scalarField& g,
-            const scalarField& p,
             labelList& kind,
-            scalarField& dLambda
+            scalarField& dLambda,
+            scalarField& dg
         );
 
-        //- Nested update: factorise the preconditioner's tangent for the
-        //- rows of the given kinds, with stiff = p' on its stiffened rows
-        //- (else 0); null if it has none or is singular
+        //- Nested update: the factorised tangent J' = J - (Dp - D) B G of
+        //- the rows' penalties Dp (D those of J): solver itself if they
+        //- are the same; null if J' is singular
         beamLinearSolver* stiffTangent
         (
             const beamSystem& system,
-            const labelUList& due,
             const multiplierStencil& stencil,
-            const labelUList& kind,
-            const scalarField& p,
-            scalarField& stiff
+            const scalarField& D,
+            const scalarField& Dp,
+            beamLinearSolver& solver
         );
 
         //- The beams' stiffness against the gap of pair i at the shortest

@@ -82,37 +82,17 @@ void Foam::beamContactModel::multiplierStencils
 Foam::beamLinearSolver* Foam::beamContactModel::stiffTangent
 (
     const beamSystem& system,
-    const labelUList& due,
     const multiplierStencil& stencil,
-    const labelUList& kind,
-    const scalarField& p,
-    scalarField& stiff
+    const scalarField& D,
+    const scalarField& Dp,
+    beamLinearSolver& solver
 )
 {
-    // The tangent of the set: the penalty of the kept contacts raised to
-    // p' (the beams' stiffness at the shortest wave along the contact),
-    // that of the released ones removed (they carry no force)
-    scalarField raise(due.size(), scalar(0));
-    stiff = 0;
-    bool any = false;
-    forAll(due, j)
+    // J' = J - (D' - D) B G: J itself if the penalties are the same
+    const scalarField raise(Dp - D);
+    if (max(mag(raise)) == 0)
     {
-        if (kind[j] == kept)
-        {
-            // (an inactive contact has no penalty in the tangent)
-            stiff[j] = max(p[j], shortWaveStiffness(due[j]));
-            raise[j] = stiff[j] - (pairs_[due[j]].active ? p[j] : 0);
-            any = any || raise[j] > 0;
-        }
-        else if (kind[j] == releasedSpring)
-        {
-            raise[j] = -p[j];
-        }
-    }
-    if (!any)
-    {
-        stiff = 0;
-        return nullptr;
+        return &solver;
     }
     if (!stiffSolver_.valid())
     {
@@ -127,7 +107,6 @@ Foam::beamLinearSolver* Foam::beamContactModel::stiffTangent
     List<vector> dw, dpsi;
     if (!stiffSolver_->solve(stiffSystem_(), dw, dpsi))
     {
-        stiff = 0;
         return nullptr;
     }
     return stiffSolver_.get();
@@ -177,70 +156,76 @@ bool Foam::beamContactModel::multiplierCorrection
     const labelUList& due,
     const multiplierStencil& stencil,
     const labelUList& kind,
-    const scalarField& b,
-    beamLinearSolver& solver,
-    beamLinearSolver* stiffSolver,
-    const scalarField& stiff,
-    scalarField& dLambda
+    const scalarField& lambda0,
+    const scalarField& g,
+    const scalarField& D,
+    const scalarField& Dp,
+    beamLinearSolver& stiff,
+    scalarField& dLambda,
+    scalarField& dg
 ) const
 {
+    // mu where it is known: released rows (no penalty in J') carry no
+    // force, lambda0 + mu - D g = 0; the others keep lambda0 or 0
     const label n = due.size();
-
-    // The Eq. 35 step (0 for the free rows, whose dlambda is 0) and the
-    // residual to reach: a tenth of the smallest gap tolerance (the
-    // linearisation error of the structure is what remains)
-    scalarField step(n);
+    scalarField mu(n, scalar(0));
+    DynamicList<label> rows(n);
     scalar target = GREAT;
     forAll(due, j)
     {
-        const beamContactLaw& L = law(pairs_[due[j]]);
-        step[j] = kind[j] == releasedFree ? 0 : L.penalty();
-        target = min(target, 0.1*L.gapTolerance());
+        target = min(target, 0.1*law(pairs_[due[j]]).gapTolerance());
+        if (kind[j] == kept)
+        {
+            rows.append(j);
+        }
+        else if (kind[j] == releasedSpring)
+        {
+            mu[j] = D[j]*g[j] - lambda0[j];
+        }
+        else if (kind[j] == releasedFixed)
+        {
+            mu[j] = -lambda0[j];
+        }
     }
 
-    // Right preconditioner P v = (p_n + p') v - p' S' (p' v) (see the
-    // description; stiff = p' on the stiffened rows, else 0: there, and
-    // without a second tangent, P = p_n, the Eq. 35 step)
-    scalarField u, dg;
-    const auto precondition = [&](const scalarField& v, scalarField& Pv)
+    // The kept rows: S'_kk mu_k = -g_k - S'_kf mu_f, by GMRES right
+    // preconditioned by p' (mu_k = p' z), each product one substitution
+    // with J'
+    scalarField r(rows.size());
+    gapChanges(stencil, mu, stiff, dg);
+    forAll(rows, k)
     {
-        Pv = step*v;
-        if (stiffSolver)
+        r[k] = -g[rows[k]] - dg[rows[k]];
+    }
+    scalarField v(n);
+    const auto SP = [&](const scalarField& z, scalarField& w)
+    {
+        v = 0;
+        forAll(rows, k)
         {
-            const scalarField sv(stiff*v);
-            gapChanges(stencil, sv, *stiffSolver, dg);
-            Pv += sv - stiff*dg;
+            v[rows[k]] = Dp[rows[k]]*z[k];
+        }
+        gapChanges(stencil, v, stiff, dg);
+        w.setSize(rows.size());
+        forAll(rows, k)
+        {
+            w[k] = dg[rows[k]];
         }
     };
-
-    // GMRES on (A P) z = b, dlambda = P z, A = S on the kept rows,
-    // S - 1/p_n on the released ones, 1 on the free ones (b = 0 there:
-    // z = 0); each product one substitution (two with P stiffened)
-    const auto AP = [&](const scalarField& v, scalarField& w)
-    {
-        precondition(v, u);
-        gapChanges(stencil, u, solver, w);
-        forAll(kind, j)
-        {
-            if (kind[j] == releasedSpring)
-            {
-                w[j] -= u[j]/step[j];
-            }
-            else if (kind[j] != kept)
-            {
-                w[j] = v[j];
-            }
-        }
-    };
-
     scalarField z;
     label iterations = 0;
-    const bool ok = gmres(AP, b, target, label(60), z, iterations);
-    if (!ok)
+    if (!gmres(SP, r, target, label(60), z, iterations))
     {
         return false;
     }
-    precondition(z, dLambda);
+    forAll(rows, k)
+    {
+        mu[rows[k]] = Dp[rows[k]]*z[k];
+    }
+
+    // The gap changes and dlambda = mu + (D - D') dg
+    gapChanges(stencil, mu, stiff, dg);
+    dLambda = mu + (D - Dp)*dg;
     return std::isfinite(sum(mag(dLambda)));
 }
 

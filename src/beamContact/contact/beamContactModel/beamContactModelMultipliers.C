@@ -62,51 +62,52 @@ bool Foam::beamContactModel::multiplierStep
     const multiplierStencil& stencil,
     const scalarField& lambda0,
     const scalarField& g,
-    const scalarField& p,
     labelList& kind,
-    scalarField& dLambda
+    scalarField& dLambda,
+    scalarField& dg
 )
 {
     // Kept and released contacts until the set holds (the rules: see
-    // updateMultipliersNested)
+    // updateMultipliersNested), each set solved with the penalties of the
+    // Newton tangent J (D: p_n of the active contacts) and of the second
+    // tangent J' (D': p' of the kept, 0 of those switched off)
     const label n = due.size();
-    scalarField b(n), stiff(n), dg;
-    bitSet flipped(n);
+    scalarField D(n, scalar(0)), Dp(n);
     forAll(due, j)
     {
         const contactPair& q = pairs_[due[j]];
+        if (q.active)
+        {
+            D[j] = law(q).penalty();
+        }
         kind[j] =
             !switching ? (q.active ? kept : releasedFree)
           : activeByLaw(q, g[j]) ? kept
           : q.active ? releasedSpring
           : releasedFree;
     }
-    dLambda.clear();
+    bitSet flipped(n);
     for (label pass = 0; pass < 10; ++pass)
     {
-        forAll(b, j)
+        forAll(due, j)
         {
-            b[j] =
-                kind[j] == kept ? -g[j]
-              : kind[j] == releasedSpring ? lambda0[j]/p[j] - g[j]
-              : kind[j] == releasedFixed ? -lambda0[j]/p[j]
-              : 0;
+            Dp[j] =
+                kind[j] == kept
+              ? max(D[j], shortWaveStiffness(due[j]))
+              : kind[j] == releasedFixed ? D[j] : 0;
         }
-        beamLinearSolver* stiffSolver =
-            stiffTangent(system, due, stencil, kind, p, stiff);
+        beamLinearSolver* stiff =
+            stiffTangent(system, stencil, D, Dp, solver);
         if
         (
-            !multiplierCorrection
+            !stiff
+         || !multiplierCorrection
             (
-                due, stencil, kind, b, solver, stiffSolver, stiff, dLambda
+                due, stencil, kind, lambda0, g, D, Dp, *stiff, dLambda, dg
             )
         )
         {
             return false;
-        }
-        if (switching && kind.found(label(releasedSpring)))
-        {
-            gapChanges(stencil, dLambda, solver, dg);
         }
         bool changed = false;
         forAll(due, j)
@@ -114,7 +115,7 @@ bool Foam::beamContactModel::multiplierStep
             const bool release =
                 kind[j] == kept && lambda0[j] + dLambda[j] <= 0;
             const bool keep =
-                kind[j] == releasedSpring && !flipped.test(j)
+                switching && kind[j] == releasedSpring && !flipped.test(j)
              && g[j] + dg[j] < -law(pairs_[due[j]]).gapTolerance();
             if (release || keep)
             {
@@ -277,9 +278,11 @@ bool Foam::beamContactModel::updateMultipliersNested
         g[j] = kernels_[due[j]].gap;
         p[j] = law(q).penalty();
     }
-    bool solved = multiplierStep
+    scalarField dg;
+    const bool solved = multiplierStep
     (
-        switching, system, solver, due, stencil, lambda0, g, p, kind, dLambda
+        switching, system, solver, due, stencil, lambda0, g, kind, dLambda,
+        dg
     );
 
     // Switching contacts off trusts the linearised structure. Where the
@@ -290,8 +293,6 @@ bool Foam::beamContactModel::updateMultipliersNested
     // asks for it first), and the updates do not switch
     if (solved && switching)
     {
-        scalarField dg;
-        gapChanges(stencil, dLambda, solver, dg);
         label nActive = 0, nOff = 0;
         bool trusted = true;
         forAll(due, j)
