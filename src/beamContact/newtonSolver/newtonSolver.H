@@ -33,6 +33,11 @@ Description
     without it, when |dw| <= relativeTolerance L and |dpsi| <=
     relativeTolerance (rad).
 
+    A residual already small after a full iteration is confirmed by the
+    correction with that iteration's factors (a modified Newton step,
+    without a new factorisation); if that correction is not small, the
+    next iteration is a full one.
+
     A correction beyond 100 beam lengths or 1e3 rad, or a non-finite |R|,
     ends the step as diverged (before the numbers overflow).
 

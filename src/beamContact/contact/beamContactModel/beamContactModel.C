@@ -182,7 +182,8 @@ Foam::beamContactModel::beamContactModel
     timer_(),
     searchTime_(0),
     contactsFile_(),
-    summaryFile_()
+    summaryFile_(),
+    step_(beams.nCells())
 {
     dictionaryChecks::checkKeywords
     (

@@ -121,7 +121,7 @@ SourceFiles
     beamContactModelSearch.C
     beamContactModelActiveSet.C
     beamContactModelMultipliers.C
-    beamContactModelMultiplierStep.C
+    beamContactModelStencils.C
     beamContactModelIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -137,6 +137,7 @@ SourceFiles
 #include "pointContact.H"
 #include "contactPair.H"
 #include "multiplierStencil.H"
+#include "multiplierStep.H"
 #include "OFstream.H"
 #include "Time.H"
 #include "clockTime.H"
@@ -172,12 +173,6 @@ private:
         tensor Pw, Ppsi, Qpsi;
         vector arm;
     };
-
-    //- Rows of the nested update: a kept contact (its gap closed), a
-    //- released active one switched off (no force; its penalty stiffness
-    //- in the tangent) or left on (dlambda = -lambda), and an inactive one
-    //- left open (dlambda = 0)
-    enum rowKind { kept, releasedSpring, releasedFixed, releasedFree };
 
     //- Nested updates of a step that switch contacts
     static const label switchingUpdates = 4;
@@ -244,10 +239,8 @@ private:
         autoPtr<OFstream> contactsFile_;
         autoPtr<OFstream> summaryFile_;
 
-        //- Nested update: the tangent with raised penalties and its
-        //- solver (the preconditioner)
-        autoPtr<beamSystem> stiffSystem_;
-        autoPtr<beamLinearSolver> stiffSolver_;
+        //- Nested update: the linear solve of its step
+        multiplierStep step_;
 
 
     // Private Member Functions
@@ -302,41 +295,10 @@ private:
         //- law, kept within the gap tolerance
         bool activeByLaw(const contactPair& p, const scalar g) const;
 
-        //- Nested update: the linearised gap changes dg = S dlambda of
-        //- the contacts of the stencil, S = dg/dlambda (one substitution
-        //- with the factorised tangent)
-        void gapChanges
-        (
-            const multiplierStencil& stencil,
-            const scalarField& dLambda,
-            beamLinearSolver& solver,
-            scalarField& dg
-        ) const;
-
-        //- Nested update: the multiplier changes dlambda of the pairs due
-        //- (of the given stencil, rows of the given kinds, multipliers
-        //- lambda0, gaps g) and the gap changes dg = S dlambda, solved as
-        //- S' mu on the kept rows with the factorised tangent stiff (J',
-        //- penalties Dp; D those of J): dlambda = mu + (D - Dp) dg. False
-        //- if GMRES broke down
-        bool multiplierCorrection
-        (
-            const labelUList& due,
-            const multiplierStencil& stencil,
-            const labelUList& kind,
-            const scalarField& lambda0,
-            const scalarField& g,
-            const scalarField& D,
-            const scalarField& Dp,
-            beamLinearSolver& stiff,
-            scalarField& dLambda,
-            scalarField& dg
-        ) const;
-
         //- Nested update: the multiplier changes of the pairs due, their
         //- gap changes and the kinds of their rows (switching contacts or
         //- not), from their multipliers and gaps; false if a solve failed
-        bool multiplierStep
+        bool solveMultiplierStep
         (
             const bool switching,
             const beamSystem& system,
@@ -348,18 +310,6 @@ private:
             labelList& kind,
             scalarField& dLambda,
             scalarField& dg
-        );
-
-        //- Nested update: the factorised tangent J' = J - (Dp - D) B G of
-        //- the rows' penalties Dp (D those of J): solver itself if they
-        //- are the same; null if J' is singular
-        beamLinearSolver* stiffTangent
-        (
-            const beamSystem& system,
-            const multiplierStencil& stencil,
-            const scalarField& D,
-            const scalarField& Dp,
-            beamLinearSolver& solver
         );
 
         //- The beams' stiffness against the gap of pair i at the shortest

@@ -27,12 +27,23 @@ Description
     set method): an inactive contact penetrating beyond the tolerance is
     switched on, an active one that the step would pull is switched off,
     both within the same linearised step instead of one Newton solve each.
-    The linear solve of the step: beamContactModelMultiplierStep.C.
+    The linear solve of the step: multiplierStep.H.
 
 \*---------------------------------------------------------------------------*/
 
 #include "beamContactModel.H"
 #include "bitSet.H"
+
+// * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
+
+namespace
+{
+    // The row kinds of the step (multiplierStep.H)
+    const Foam::label kept = Foam::multiplierStep::kept;
+    const Foam::label releasedSpring = Foam::multiplierStep::releasedSpring;
+    const Foam::label releasedFixed = Foam::multiplierStep::releasedFixed;
+    const Foam::label releasedFree = Foam::multiplierStep::releasedFree;
+}
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -53,7 +64,7 @@ bool Foam::beamContactModel::activeByLaw
 }
 
 
-bool Foam::beamContactModel::multiplierStep
+bool Foam::beamContactModel::solveMultiplierStep
 (
     const bool switching,
     const beamSystem& system,
@@ -73,6 +84,7 @@ bool Foam::beamContactModel::multiplierStep
     // tangent J' (D': p' of the kept, 0 of those switched off)
     const label n = due.size();
     scalarField D(n, scalar(0)), Dp(n);
+    scalar target = GREAT;
     forAll(due, j)
     {
         const contactPair& q = pairs_[due[j]];
@@ -80,6 +92,7 @@ bool Foam::beamContactModel::multiplierStep
         {
             D[j] = law(q).penalty();
         }
+        target = min(target, 0.1*law(q).gapTolerance());
         kind[j] =
             !switching ? (q.active ? kept : releasedFree)
           : activeByLaw(q, g[j]) ? kept
@@ -97,13 +110,14 @@ bool Foam::beamContactModel::multiplierStep
               : kind[j] == releasedFixed ? D[j] : 0;
         }
         beamLinearSolver* stiff =
-            stiffTangent(system, stencil, D, Dp, solver);
+            step_.secondTangent(system, stencil, D, Dp, solver);
         if
         (
             !stiff
-         || !multiplierCorrection
+         || !step_.solve
             (
-                due, stencil, kind, lambda0, g, D, Dp, *stiff, dLambda, dg
+                stencil, kind, lambda0, g, D, Dp, target, *stiff, dLambda,
+                dg
             )
         )
         {
@@ -279,7 +293,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         p[j] = law(q).penalty();
     }
     scalarField dg;
-    const bool solved = multiplierStep
+    const bool solved = solveMultiplierStep
     (
         switching, system, solver, due, stencil, lambda0, g, kind, dLambda,
         dg

@@ -14,8 +14,8 @@ Class
 
 Description
     What the nested multiplier update needs of a set of contacts for its
-    products with dg/dlambda, built once per GMRES solve (which takes tens
-    of products): per contact j, the cells its force acts on with the force
+    products with dg/dlambda and its second tangent, built once per
+    update: per contact j, the cells its force acts on with the force
     and moment of a unit multiplier, and the cells of its nodes with the
     gradient of its gap with respect to their corrections (dw, dpsi).
     Built by beamContactModel::multiplierStencils.

@@ -20,7 +20,7 @@ Description
     orthogonalisation is below 1e-14 of it: the Krylov space holds the
     solution). Returns false if a product is not finite or the Hessenberg
     matrix is singular. The nested multiplier update solves its step with
-    it (beamContactModelMultiplierStep.C).
+    it (multiplierStep.C).
 
     The operator is called as A(v, w) with scalarField v and w, and sets w
     to A v.

@@ -21,13 +21,15 @@ Description
       active contact or maxUpdates updates were made in the step; Newton
       keeps its quadratic convergence within each solve. The update is a
       Newton step on the multipliers, S dlambda = -g with S = dg/dlambda
-      of the structure linearised at the converged state (GMRES, each
-      product one substitution with the factorised tangent; contacts whose
-      multiplier would turn negative are released from it): a few updates
-      per step where Eq. 35, lambda <- lambda - p_n g (S = 1/p_n),
-      contracts the gaps only by K/(K + p_n) per update (K the stiffness
-      of the structure at the contact, often >> p_n): the same fixed point
-      g = 0 (beamContactModelMultipliers.C);
+      of the structure linearised at the converged state (GMRES on a
+      second tangent with the penalty raised to the beams' stiffness;
+      contacts whose multiplier would turn negative are released from it;
+      the first updates of a step also switch contacts on and off): a few
+      updates per step where Eq. 35, lambda <- lambda - p_n g
+      (S = 1/p_n), contracts the gaps only by K/(K + p_n) per update (K
+      the stiffness of the structure at the contact, often >> p_n): the
+      same fixed point g = 0 (beamContactModelMultipliers.C). Within
+      gapTolerance a contact keeps its active state;
     - insideNewton (the paper's): updated at every Newton iteration from the
       third of a step on (Uzawa); converges linearly.
 

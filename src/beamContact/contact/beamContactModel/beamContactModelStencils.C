@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+
+Description
+    What the nested multiplier update needs of the tracked pairs: the
+    multiplier stencil of the contacts due, and the beams' stiffness at a
+    contact at the shortest wave of its slave cells (the penalty p' of the
+    second tangent: multiplierStep.H).
+
+\*---------------------------------------------------------------------------*/
+
+#include "beamContactModel.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::beamContactModel::multiplierStencils
+(
+    const labelUList& due,
+    multiplierStencil& S
+) const
+{
+    FixedList<nodeMap, pointContact::maxNodes> map;
+    FixedList<vector, pointContact::maxNodes> dgdp, dgdpsi;
+    S.clear();
+    for (const label i : due)
+    {
+        const pointContact& k = kernels_[i];
+        const scalar LC =
+            pairs_[i].line ? curves_[pairs_[i].beamA].cellLength() : 1;
+        nodeMaps(i, map);
+        k.gapGradient(dgdp, dgdpsi);
+
+        for (label n = 0; n < nForcedNodes(i); ++n)
+        {
+            const vector Fn((LC*k.W[n])*k.d);
+            const vector Cn((LC*k.T[n])*(k.t[n] ^ k.d));
+            S.addForce(map[n].cell, Fn, (map[n].arm ^ Fn) + Cn);
+        }
+        for (label n = 0; n < k.nNodes; ++n)
+        {
+            // dg = dgdp . (Pw dw + Ppsi dpsi) + dgdpsi . Qpsi dpsi
+            const nodeMap& r = map[n];
+            S.addGap
+            (
+                r.cell,
+                dgdp[n] & r.Pw,
+                (dgdp[n] & r.Ppsi) + (dgdpsi[n] & r.Qpsi)
+            );
+        }
+        S.endContact();
+    }
+}
+
+
+Foam::scalar Foam::beamContactModel::shortWaveStiffness
+(
+    const label i
+) const
+{
+    // Per beam 1/(1/(EI k^4) + 1/(GA k^2)), k = pi/h (h the slave cell
+    // length), the two beams in series; per contact point times h
+    const contactPair& p = pairs_[i];
+    const scalar h = curves_[p.beamA].cellLength();
+    const scalar k = constant::mathematical::pi/h;
+    scalar compliance = 0;
+    for (const label bi : {p.beamA, p.beamB})
+    {
+        const beamSection& S = beams_[bi].section();
+        const scalar EI = min(S.CM().y(), S.CM().z());
+        const scalar GA = min(S.CN().y(), S.CN().z());
+        compliance += 1/(EI*pow4(k)) + 1/(GA*sqr(k));
+    }
+    return (p.line ? 1 : h)/compliance;
+}
+
+
+// ************************************************************************* //
