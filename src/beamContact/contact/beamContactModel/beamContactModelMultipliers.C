@@ -53,13 +53,13 @@ bool Foam::beamContactModel::activeByLaw
     const scalar g
 ) const
 {
-    // Within the gap tolerance a contact keeps its state: an inactive one
-    // is switched on beyond it, an active one off where its force is below
-    // that of a gap of the tolerance
+    // An active contact is switched off where it would pull, an inactive
+    // one on where it penetrates beyond the gap tolerance (within it, it
+    // stays open: a contact at the threshold would otherwise cycle)
     const beamContactLaw& L = law(p);
     return
         p.active
-      ? L.active(g - L.gapTolerance(), p.lambda)
+      ? L.active(g, p.lambda)
       : L.active(g + L.gapTolerance(), p.lambda);
 }
 
