@@ -26,7 +26,10 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     // pairs that have converged to the same points)
     // (compared within buckets of the same kind, beams and, for line
     // contacts, slave cell)
+    // (the kernels are those of the current state, which the caller has
+    // evaluated: a kept pair keeps its kernel)
     DynamicList<contactPair> kept(pairs_.size());
+    DynamicList<pointContact> keptKernels(pairs_.size());
     typedef FixedList<label, 4> bucketKey;
     HashTable<DynamicList<label>, bucketKey, Hash<bucketKey>> buckets;
     const auto bucket = [&](const contactPair& p)
@@ -52,10 +55,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         }
         return false;
     };
-    const auto keep = [&](const contactPair& p)
+    const auto keep = [&](const contactPair& p, const pointContact& k)
     {
         buckets(bucket(p)).append(kept.size());
         kept.append(p);
+        keptKernels.append(k);
     };
 
     // A new contact of the other kind within two cells of a kept one of
@@ -143,7 +147,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         {
             p.lambda = 0;
         }
-        keep(p);
+        keep(p, kernels_[i]);
     }
 
     // New pairs (not at the slave cells of tracked line contacts)
@@ -170,16 +174,18 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         if (!known(p) && !otherKindNear(p))
         {
             changed = changed || p.active;
-            keep(p);
+            keep(p, pointContact());
         }
     }
 
     pairs_.transfer(kept);
+    kernels_.transfer(keptKernels);
 
-    // Kernels of the kept and new pairs
-    evaluate();
+    // Kernels of the new pairs (a kept pair's would be the same: its
+    // closest points are converged at this state)
     for (label i = nKept; i < pairs_.size(); ++i)
     {
+        evaluatePair(i);
         checkNew(pairs_[i], kernels_[i]);
     }
     return changed;
