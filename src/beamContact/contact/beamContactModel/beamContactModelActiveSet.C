@@ -27,9 +27,9 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     // (compared within buckets of the same kind, beams and, for line
     // contacts, slave cell)
     // (the kernels are those of the current state, which the caller has
-    // evaluated: a kept pair keeps its kernel)
+    // evaluated: a kept pair keeps its kernel, from its index in pairs_)
     DynamicList<contactPair> kept(pairs_.size());
-    DynamicList<pointContact> keptKernels(pairs_.size());
+    DynamicList<label> keptFrom(pairs_.size());
     typedef FixedList<label, 4> bucketKey;
     HashTable<DynamicList<label>, bucketKey, Hash<bucketKey>> buckets;
     const auto bucket = [&](const contactPair& p)
@@ -55,11 +55,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         }
         return false;
     };
-    const auto keep = [&](const contactPair& p, const pointContact& k)
+    const auto keep = [&](const contactPair& p, const label from)
     {
         buckets(bucket(p)).append(kept.size());
         kept.append(p);
-        keptKernels.append(k);
+        keptFrom.append(from);
     };
 
     // A new contact of the other kind within two cells of a kept one of
@@ -147,7 +147,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         {
             p.lambda = 0;
         }
-        keep(p, kernels_[i]);
+        keep(p, i);
     }
 
     // New pairs (not at the slave cells of tracked line contacts)
@@ -174,12 +174,20 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         if (!known(p) && !otherKindNear(p))
         {
             changed = changed || p.active;
-            keep(p, pointContact());
+            keep(p, -1);
         }
     }
 
     pairs_.transfer(kept);
-    kernels_.transfer(keptKernels);
+    forAll(keptFrom, n)
+    {
+        // (kept pairs keep their order: a kernel moves down, if at all)
+        if (keptFrom[n] >= 0 && keptFrom[n] != n)
+        {
+            kernels_[n] = kernels_[keptFrom[n]];
+        }
+    }
+    kernels_.setSize(pairs_.size());
 
     // Kernels of the new pairs (a kept pair's would be the same: its
     // closest points are converged at this state)
