@@ -295,6 +295,10 @@ private:
         //- law, kept within the gap tolerance
         bool activeByLaw(const contactPair& p, const scalar g) const;
 
+        //- Nested update: would rows of these kinds switch off more than
+        //- a tenth of the active pairs due?
+        bool tooManyOff(const labelUList& due, const labelUList& kind) const;
+
         //- Nested update: the multiplier changes of the pairs due, their
         //- gap changes and the kinds of their rows (switching contacts or
         //- not), from their multipliers and gaps; false if a solve failed

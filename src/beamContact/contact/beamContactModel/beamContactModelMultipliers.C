@@ -64,6 +64,22 @@ bool Foam::beamContactModel::activeByLaw
 }
 
 
+bool Foam::beamContactModel::tooManyOff
+(
+    const labelUList& due,
+    const labelUList& kind
+) const
+{
+    label nActive = 0, nOff = 0;
+    forAll(due, j)
+    {
+        nActive += pairs_[due[j]].active;
+        nOff += kind[j] == releasedSpring;
+    }
+    return 10*nOff > nActive;
+}
+
+
 bool Foam::beamContactModel::solveMultiplierStep
 (
     const bool switching,
@@ -142,8 +158,10 @@ bool Foam::beamContactModel::solveMultiplierStep
                 changed = true;
             }
         }
-        if (!changed)
+        if (!changed || (switching && tooManyOff(due, kind)))
         {
+            // (a switching step with too many contacts off is not taken:
+            // updateMultipliersNested)
             break;
         }
     }
@@ -307,13 +325,10 @@ bool Foam::beamContactModel::updateMultipliersNested
     // asks for it first), and the updates do not switch
     if (solved && switching)
     {
-        label nActive = 0, nOff = 0;
-        bool trusted = true;
+        bool trusted = !tooManyOff(due, kind);
         forAll(due, j)
         {
             const contactPair& q = pairs_[due[j]];
-            nActive += q.active;
-            nOff += kind[j] == releasedSpring;
             trusted = trusted
              && mag(dg[j]) <= 0.1*min
                 (
@@ -321,7 +336,7 @@ bool Foam::beamContactModel::updateMultipliersNested
                     beams_[q.beamB].section().radius()
                 );
         }
-        if (!trusted || 10*nOff > nActive)
+        if (!trusted)
         {
             switchingTrusted_ = false;
             return false;
