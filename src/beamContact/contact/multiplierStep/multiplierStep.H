@@ -14,30 +14,34 @@ Class
 
 Description
     The linear solve of the nested multiplier update
-    (beamContactModel::updateMultipliersNested). S is dense (every
-    contact feels every other through the beams), but its products are
-    cheap: one substitution with the factorised tangent of the last Newton
-    iteration and the gap gradients of the multiplier stencil. The step is
-    solved by GMRES, never forming S, right preconditioned by P ~ S^-1:
+    (beamContactModel::updateMultipliersNested): the multiplier changes
+    dlambda with g + S dlambda = 0 on the kept rows, S = dg/dlambda of the
+    Newton tangent J. S is dense (every contact feels every other through
+    the beams) and never formed: GMRES takes its products as the forces of
+    unit multipliers, one substitution with a factorised tangent and the
+    gap gradients of the multiplier stencil.
 
     With M = -G K^-1 B the compliance of the structure without the
-    penalties, S = M (1 + p_n M)^-1 and S^-1 = M^-1 + p_n. Eq. 35 (P = p_n)
-    leaves the stiff short-wave modes (p_n M << 1) with eigenvalues
-    p_n M of S P: tens of GMRES products per step. With S' the S of a
-    second tangent whose penalty is p' >> p_n (the beams' stiffness at the
-    shortest wave along the contact), S^-1 = S'^-1 - p' + p_n, and one
-    Newton-Schulz step from p' gives S'^-1 ~ p' (2 - S' p'), so
-        P v = (p_n + p') v - p' S' (p' v),
-    one substitution with the second tangent (factorised once per set of
-    kept contacts). In the eigenvalues a = p_n M, b = p' M,
-    S P = 1 - 1/((1 + a)(1 + b)): near 1 in every mode where a or b is
-    large. The second tangent is the Newton tangent plus (p' - p_n) B G at
-    the kept contacts, minus p_n B G at those switched off.
+    penalties (B the forces of unit multipliers, G the gap gradients),
+    S = M (1 + D M)^-1, D the rows' penalties in J (p_n of the active
+    contacts). Preconditioned by p_n (Eq. 35), the stiff short-wave modes
+    of a contact line (p_n M << 1) leave eigenvalues near 0: tens of
+    products per solve. The step is therefore solved on a second tangent
+    J' = J - (D' - D) B G with the penalties D': p' on the kept rows (the
+    beams' stiffness at the shortest wave along the contact), 0 on those
+    switched off, D on the others. By Woodbury
+        S = S' (1 + (D - D') S')^-1
+    exactly, so with dlambda = mu + (D - D') S' mu the kept rows solve
+        S'_kk mu_k = -g_k - S'_kf mu_f,
+    mu known on the other rows, and dg = S' mu. S' p' has eigenvalues
+    b/(1 + b), b = p' M: in [1/2, 1) wherever p' exceeds the beams'
+    stiffness, a few products per solve, one substitution with J' each.
 
     Rows: a kept contact closes its gap (g + S dlambda = 0); one switched
-    off carries no force (no penalty in J'); one released with its
-    penalty has dlambda = -lambda; an inactive one left open has
-    dlambda = 0.
+    off carries no force, lambda + dlambda - D (g + S dlambda) = 0 (no
+    penalty in J': mu = D g - lambda); one released with its penalty has
+    dlambda = -lambda; an inactive one left open has dlambda = 0.
+    tests/unit/testMultiplierStep.C checks each against S of J.
 
 SourceFiles
     multiplierStep.C
