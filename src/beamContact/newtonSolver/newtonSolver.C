@@ -140,14 +140,12 @@ bool Foam::newtonSolver::residualSmall
 
 bool Foam::newtonSolver::converged
 (
-    const beamModel& model,
-    const beamSystem& system,
+    const bool residual,
     const scalar dwNorm,
     const scalar dpsiNorm,
     const scalar Lmax
 ) const
 {
-    const bool residual = residualSmall(model, system, Lmax);
     if (correctionTolerance_ > 0)
     {
         return residual && max(dwNorm, dpsiNorm) < correctionTolerance_;
@@ -209,8 +207,8 @@ bool Foam::newtonSolver::solve
         // the correction with the factors of that iteration (a modified
         // Newton step, accurate to the square of the last correction),
         // without factorising again
-        confirm = !confirm && iterations_ > 1
-         && residualSmall(model, system, Lmax);
+        const bool small = residualSmall(model, system, Lmax);
+        confirm = !confirm && iterations_ > 1 && small;
         bool solved = true;
         if (confirm)
         {
@@ -250,7 +248,7 @@ bool Foam::newtonSolver::solve
             << ", |dpsi| = " << dpsiNorm << nl;
         Info().precision(precision);
 
-        if (converged(model, system, dwNorm, dpsiNorm, Lmax))
+        if (converged(small, dwNorm, dpsiNorm, Lmax))
         {
             // End nodes and face resultants of the corrected state; not
             // converged while an end rotation under its moment is not, or

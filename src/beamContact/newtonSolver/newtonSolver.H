@@ -143,12 +143,11 @@ class newtonSolver
             const scalar Lmax
         ) const;
 
-        //- Are the residual of the last assembly and the corrections
-        //- (norms) small?
+        //- Converged, with the residual small (residualSmall) and the
+        //- corrections (norms) small?
         bool converged
         (
-            const beamModel& model,
-            const beamSystem& system,
+            const bool residual,
             const scalar dwNorm,
             const scalar dpsiNorm,
             const scalar Lmax

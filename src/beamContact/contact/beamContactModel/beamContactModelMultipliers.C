@@ -99,7 +99,7 @@ bool Foam::beamContactModel::solveMultiplierStep
     // Newton tangent J (D: p_n of the active contacts) and of the second
     // tangent J' (D': p' of the kept, 0 of those switched off)
     const label n = due.size();
-    scalarField D(n, scalar(0)), Dp(n);
+    scalarField D(n, scalar(0)), Dp(n), pStiff(n);
     scalar target = GREAT;
     forAll(due, j)
     {
@@ -108,6 +108,7 @@ bool Foam::beamContactModel::solveMultiplierStep
         {
             D[j] = law(q).penalty();
         }
+        pStiff[j] = max(D[j], shortWaveStiffness(due[j]));
         target = min(target, 0.1*law(q).gapTolerance());
         kind[j] =
             !switching ? (q.active ? kept : releasedFree)
@@ -121,9 +122,9 @@ bool Foam::beamContactModel::solveMultiplierStep
         forAll(due, j)
         {
             Dp[j] =
-                kind[j] == kept
-              ? max(D[j], shortWaveStiffness(due[j]))
-              : kind[j] == releasedFixed ? D[j] : 0;
+                kind[j] == kept ? pStiff[j]
+              : kind[j] == releasedFixed ? D[j]
+              : 0;
         }
         beamLinearSolver* stiff =
             step_.secondTangent(system, stencil, D, Dp, solver);
@@ -375,9 +376,7 @@ bool Foam::beamContactModel::updateMultipliersNested
     }
     if (solved)
     {
-        List<vector> Rn(beams_.nCells(), Zero), Rm(beams_.nCells(), Zero);
-        stencil.forces(change, Rn, Rm);
-        solver.solveAgain(Rn, Rm, dwPredicted, dpsiPredicted);
+        step_.response(stencil, change, solver, dwPredicted, dpsiPredicted);
     }
 
     ++updates_;

@@ -28,6 +28,21 @@ Foam::multiplierStep::multiplierStep(const label nCells)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::multiplierStep::response
+(
+    const multiplierStencil& stencil,
+    const scalarField& dLambda,
+    beamLinearSolver& solver,
+    List<vector>& dw,
+    List<vector>& dpsi
+) const
+{
+    List<vector> Rn(nCells_, Zero), Rm(nCells_, Zero);
+    stencil.forces(dLambda, Rn, Rm);
+    solver.solveAgain(Rn, Rm, dw, dpsi);
+}
+
+
 void Foam::multiplierStep::gapChanges
 (
     const multiplierStencil& stencil,
@@ -36,10 +51,8 @@ void Foam::multiplierStep::gapChanges
     scalarField& dg
 ) const
 {
-    List<vector> Rn(nCells_, Zero), Rm(nCells_, Zero);
     List<vector> dw, dpsi;
-    stencil.forces(dLambda, Rn, Rm);
-    solver.solveAgain(Rn, Rm, dw, dpsi);
+    response(stencil, dLambda, solver, dw, dpsi);
     stencil.gapChanges(dw, dpsi, dg);
 }
 

@@ -97,6 +97,18 @@ public:
 
     // Member Functions
 
+        //- The structure's linear response (dw, dpsi) to the multiplier
+        //- changes dlambda of the contacts of the stencil, with the
+        //- factorised tangent of solver (one substitution)
+        void response
+        (
+            const multiplierStencil& stencil,
+            const scalarField& dLambda,
+            beamLinearSolver& solver,
+            List<vector>& dw,
+            List<vector>& dpsi
+        ) const;
+
         //- The linearised gap changes dg = S dlambda of the contacts of
         //- the stencil, S = dg/dlambda of the factorised tangent of solver
         //- (one substitution)
