@@ -259,7 +259,7 @@ bool Foam::loadStepControl::loop()
     (
         adjust_
      && cutBacks_ == 0
-     && newton_.iterations() <= easyIterations_
+     && newton_.firstIterations() <= easyIterations_
     )
     {
         nextDeltaT_ = min(growthFactor_*nextDeltaT_, maxDeltaT_);

@@ -27,9 +27,13 @@ Description
     (no convergence within maxIterations, a singular or non-finite system,
     divergence, a contact pass-through, an end rotation that does not
     converge) is retried from the last converged state with the step times
-    cutBackFactor; after a step that converged in at most easyIterations
-    Newton iterations without a cut-back the next step is growthFactor
-    times larger, up to maxDeltaT. Steps end exactly on endTime and, with
+    cutBackFactor; after a step without a cut-back whose Newton solve
+    first converged within easyIterations iterations the next step is
+    growthFactor times larger, up to maxDeltaT. (Counted to the first
+    converged state: the iterations after it, for changes of the contact
+    set and multiplier updates, do not grow with the step as the
+    nonlinearity of the step does; an augmented Lagrangian step takes
+    tens of them whatever its size.) Steps end exactly on endTime and, with
     writeControl adjustableRunTime, on the write times (a step is shortened
     for that, the next one is not), and a step that would turn a
     prescribed end rotation by maxRotationStep or more is shortened before
@@ -59,7 +63,7 @@ Usage
         minDeltaT      | smallest step before the run stops (> 0) | no   | 1e-6 endTime
         cutBackFactor  | step factor after a failure, in (0, 1) | no     | 0.5
         growthFactor   | step factor after an easy step (>= 1) | no      | 1.5
-        easyIterations | Newton iterations of an easy step (> 0) | no    | 6
+        easyIterations | Newton iterations to the first converged state of an easy step (> 0) | no | 6
         maxRotationStep | largest turn of a prescribed end rotation in a step (rad, < pi) | no | pi/4
     \endtable
 

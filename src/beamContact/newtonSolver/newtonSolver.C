@@ -48,6 +48,7 @@ Foam::newtonSolver::newtonSolver
     dw_(),
     dpsi_(),
     iterations_(0),
+    firstIterations_(0),
     residual_(0),
     correction_(0),
     singular_(false),
@@ -166,6 +167,7 @@ bool Foam::newtonSolver::solve
 {
     singular_ = false;
     diverged_ = false;
+    firstIterations_ = 0;
     residual_ = 0;
     correction_ = 0;
     passThrough_.clear();
@@ -255,6 +257,10 @@ bool Foam::newtonSolver::solve
             // while the contact active set or multipliers change
             model.assemble(t, false);
             const bool ends = model.endsConverged();
+            if (ends && !firstIterations_)
+            {
+                firstIterations_ = iterations_;
+            }
             const bool changed = ends && model.contactChanged(*linearSolver_);
             assemblyTime_ += timer_.timeIncrement();
             if (ends && !changed)

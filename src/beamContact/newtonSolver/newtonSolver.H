@@ -114,6 +114,10 @@ class newtonSolver
 
         //- Statistics of the last solve
         label iterations_;
+
+        //- Iterations to the first converged state of the last solve,
+        //- before contact changes (0 if none)
+        label firstIterations_;
         scalar residual_;
         scalar correction_;
 
@@ -183,6 +187,14 @@ public:
         label iterations() const
         {
             return iterations_;
+        }
+
+        //- Iterations to the first converged state of the last solve,
+        //- before changes of the contact set or multipliers: the
+        //- nonlinearity of the step itself
+        label firstIterations() const
+        {
+            return firstIterations_;
         }
 
         scalar residual() const
