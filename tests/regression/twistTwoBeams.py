@@ -14,6 +14,10 @@ two-half-pass, against Meier et al.'s FE line force
 - penalty: largest penetration 5-20 % of R (the paper: 8-15 %);
 - augmented Lagrangian (nested, gapTolerance 5e-6 m): largest |g| of an
   active contact below 1e-5 m at every step;
+- 64 CVs, augmented Lagrangian (gapTolerance 1e-6 m) under adjustTimeStep
+  with the 20 steps as the largest: reaches t = 1, its steps cut back at
+  the divergence at t = 0.55 and grown back to 0.05 by the end, |g| below
+  1e-5 m;
 - a restart of the augmented Lagrangian run at t = 0.5 reproduces the
   straight run at t = 1: W within 1e-8 m, the line force within 1e-8 of
   its peak, the same multiplier updates in every step. (The nested update
@@ -146,6 +150,32 @@ check(dW < 1e-8 and dF < 1e-8 and list(ua[10:]) == list(ub),
       " 1e-8); multiplier updates per step after 0.5: straight %s,"
       " restarted %s" % (t, dW, dF, [int(x) for x in ua[10:]],
                           [int(x) for x in ub]))
+
+# 2 pi, 64 CVs, augmented Lagrangian under adjustTimeStep (20 steps as the
+# largest, as bench/lineContact runs it): Newton diverges in the 20-step
+# step at t = 0.55, the step is cut back, and the steps grow back to 0.05
+# (a step is easy by its first Newton convergence, before the iterations
+# of the multiplier updates)
+adj = bc.prepare("lineContact/twistTwoBeams2pi", "twist2pi_alm64",
+                 [("constant/beamProperties", "_nCells", 64),
+                  ("system/fvSolution", "maxIterations", 1000),
+                  ("system/controlDict", "writeControl", "adjustableRunTime"),
+                  ("system/controlDict", "writeInterval", 0.25)])
+law(adj, ALM.replace("5e-6", "1e-6"))
+with open(os.path.join(adj, "system", "controlDict"), "a") as f:
+    f.write("\nadjustTimeStep  yes;\nmaxDeltaT       0.05;\n")
+bc.run(adj)
+steps = bc.newton(adj)
+dts = [float(x) for x in steps["deltaT"]]
+cut = dts.index(min(dts))
+rows = bc.contacts(adj)
+gmax = max(abs(r["gap"]) for r in rows)
+check(abs(float(steps["time"][-1]) - 1) < 1e-9 and min(dts) < 0.05
+      and max(dts[cut:]) == 0.05 and gmax < 1e-5,
+      "2 pi, 64 CVs, augmented Lagrangian, adjustTimeStep: t = 1 in %d"
+      " steps, smallest %g (at t = %s), largest after it %g (limit: grown"
+      " back to maxDeltaT 0.05); largest |g| %.3g m (limit 1e-5 m)"
+      % (len(dts), min(dts), steps["time"][cut], max(dts[cut:]), gmax))
 
 # 8 pi, penalty, 100 CVs
 case = bc.prepare("lineContact/twistTwoBeams8pi", "twist8pi")
