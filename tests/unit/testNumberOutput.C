@@ -10,15 +10,17 @@ License
     under the GNU General Public License version 3 or later.
 Description
     Unit test of the number output (src/charconvNumPut, put into the
-    global locale when libbeamContact is loaded, checked first): every double written by
-    a std::ostringstream (as OpenFOAM's OStringStream and OFstream are) in
-    the default format must have exactly the characters of printf "%.*g"
-    with the stream's precision, for 1..20 digits, for random numbers over
-    the whole range of exponents (subnormals included), signed zeros,
-    integers, round-half cases, infinities and NaN; and the formats the
-    facet leaves to the standard one (scientific, fixed, showpoint, a
-    field width) must keep theirs; writeGeneral and writeInteger (the rows
-    of contacts.dat) must give the characters of printf and std::to_string.
+    global locale when libbeamContact is loaded, checked first): every
+    double written by a std::ostringstream (as OpenFOAM's OStringStream and
+    OFstream are) in the default format must have exactly the characters
+    of printf "%.*g" with the stream's precision, for 1..20 digits, for
+    random numbers over the whole range of exponents (subnormals
+    included), signed zeros, integers, powers of ten and their neighbours,
+    round-half decimals of 2 to 18 digits, infinities and NaN; and the
+    formats the facet leaves to the standard one (scientific, fixed,
+    showpoint, a field width) must keep theirs; writeGeneral (every
+    precision 1..17 on the same numbers) and writeInteger (the rows of
+    contacts.dat) must give the characters of printf and std::to_string.
     Exact comparison: no tolerance.
 
 \*---------------------------------------------------------------------------*/
@@ -78,6 +80,34 @@ std::vector<double> samples()
         x.push_back(mantissa(rnd));
         x.push_back(double(integer(rnd)));
     }
+    // Powers of ten and their neighbours (the decimal exponent of the fast
+    // path), and decimals of 2 ... 18 digits ending in 5 (round-half cases
+    // at every precision: the nearest double lies just above or below)
+    for (int k = -20; k <= 30; ++k)
+    {
+        const double t = std::pow(10.0, k);
+        const double below = std::nextafter(t, 0.0);
+        const double above = std::nextafter(t, 1e300);
+        for (const double y : {t, below, above})
+        {
+            x.push_back(y);
+            x.push_back(-y);
+        }
+    }
+    std::uniform_int_distribution<int> digits(1, 17), shift(-18, 12);
+    std::uniform_int_distribution<int> digit(0, 9), leading(1, 9);
+    for (int i = 0; i < 20000; ++i)
+    {
+        const int d = digits(rnd);
+        long long n = leading(rnd);
+        for (int j = 1; j < d; ++j)
+        {
+            n = 10*n + digit(rnd);
+        }
+        const double half = double(10*n + 5);
+        x.push_back(half*std::pow(10.0, shift(rnd)));
+        x.push_back(half/std::pow(10.0, d + 1));
+    }
     return x;
 }
 
@@ -113,7 +143,11 @@ TEST_CASE
             }
         }
     }
-    INFO(checked << " numbers, " << different << " different; first: " << first);
+    INFO
+    (
+        checked << " numbers, " << different << " different; first: "
+     << first
+    );
     CHECK(checked > 500000);
     CHECK(different == 0);
 
@@ -131,12 +165,28 @@ TEST_CASE
 )
 {
     char buf[64];
-    long different = 0;
-    for (const double v : samples())
+    long checked = 0, different = 0;
+    std::string first;
+    const std::vector<double> x(samples());
+    for (int p = 1; p <= 17; ++p)
     {
-        char* end = Foam::writeGeneral(buf, buf + sizeof(buf), v, 12);
-        different += std::string(buf, end) != printfG(12, v);
+        for (const double v : x)
+        {
+            char* end = Foam::writeGeneral(buf, buf + sizeof(buf), v, p);
+            const std::string a(buf, end), b(printfG(p, v));
+            ++checked;
+            if (a != b && !different++)
+            {
+                first = a + " against printf " + b;
+            }
+        }
     }
+    INFO
+    (
+        checked << " numbers, " << different << " different; first: "
+     << first
+    );
+    CHECK(checked > 1500000);
     CHECK(different == 0);
     for (const long v : {0L, 7L, -42L, 1234567890123L, -9223372036854775807L})
     {
