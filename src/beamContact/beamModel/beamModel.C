@@ -289,15 +289,17 @@ bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
     // The active set, then the nested multiplier update; once more if the
     // update did not trust itself to switch contacts (the law then
     // switches them first)
+    typedef beamContactModel::nestedUpdate nestedUpdate;
     for (label pass = 0; pass < 2; ++pass)
     {
         if (contact_->updateActiveSet(true))
         {
             return true;
         }
-        const bool switching = contact_->switching();
         List<vector> dw, dpsi;
-        if (contact_->updateMultipliersNested(solver, system_, dw, dpsi))
+        const nestedUpdate update =
+            contact_->updateMultipliersNested(solver, system_, dw, dpsi);
+        if (update == nestedUpdate::updated)
         {
             if (dw.size())
             {
@@ -305,7 +307,7 @@ bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
             }
             return true;
         }
-        if (switching == contact_->switching())
+        if (update == nestedUpdate::none)
         {
             return false;
         }

@@ -54,59 +54,9 @@ Description
     could see them).
 
 Usage
-    Optional sub-dictionary \c contact of constant/beamProperties:
-    \table
-        Property       | Description                     | Required | Default
-        pairs          | all, or a list of beam pairs    | yes      |
-                       | ((beam1 beam2) (beam1 beam3))   |          |
-        searchDistance | margin added to the radii in    | no       | largest
-                       | the search (> 0), m             |          | radius
-        search         | everyStep or everyIteration     | no       | everyStep
-        pointToPoint   | point contact (below)           | one of   |
-        lineToLine     | line contact (\c lineToLine     | the two  |
-                       | below)                          |          |
-    \endtable
-    \c pointToPoint:
-    \table
-        Property       | Description                     | Required | Default
-        minAngle       | smallest crossing angle,        | no       | 20
-                       | degrees, in (0, 90]             |          |
-        law            | linearPenalty, quadraticPenalty | yes      |
-                       | or augmentedLagrangian          |          |
-        penalty        | p_n (> 0), N/m                  | yes      |
-        regularisation | quadraticPenalty: g-bar (> 0), m | quadraticPenalty |
-        gapTolerance   | augmentedLagrangian: g_lim      | augmentedLagrangian |
-                       | (> 0), m                        |          |
-        update         | augmentedLagrangian: nested or  | no       | nested
-                       | insideNewton                    |          |
-        maxUpdates     | augmentedLagrangian: updates    | no       | 50
-                       | per step (> 0)                  |          |
-    \endtable
-    \c lineToLine (the same laws; penalty in N/m^2, force per length):
-    \table
-        Property       | Description                     | Required | Default
-        maxAngle       | largest angle of a line contact, | no      | 10
-                       | degrees, in (0, 90); at most    |          |
-                       | minAngle with pointToPoint      |          |
-        law, penalty, ... | as for pointToPoint          | yes      |
-        passes         | twoHalfPass or singlePass (the  | no       | two-
-                       | first beam of a pair is slave)  |          | HalfPass
-    \endtable
-    Example:
-    \verbatim
-    contact
-    {
-        pairs           all;
-        searchDistance  2e-3;
-        search          everyStep;
-        pointToPoint
-        {
-            minAngle    20;
-            law         linearPenalty;
-            penalty     1e8;
-        }
-    }
-    \endverbatim
+    Optional sub-dictionary \c contact of constant/beamProperties: its
+    entries, their checks and the choice of contact kind by angle are
+    those of contactSettings (contactSettings.H).
 
     Output: cell fields contactForce (N, the contact forces on the cell)
     and contactGap (m, the smallest gap of the active contacts whose point
@@ -133,6 +83,7 @@ SourceFiles
 #include "beamSystem.H"
 #include "beamLinearSolver.H"
 #include "beamContactLaw.H"
+#include "contactSettings.H"
 #include "hermiteCentreline.H"
 #include "pointContact.H"
 #include "contactPair.H"
@@ -155,6 +106,9 @@ namespace Foam
 class beamContactModel
 {
 public:
+
+    //- Outcome of a nested multiplier update
+    enum class nestedUpdate { none, updated, refused };
 
     //- Slave cells of tracked line contacts: (slave beam, master beam,
     //- slave cell)
@@ -183,32 +137,8 @@ private:
         //- The beams
         const beamCollection& beams_;
 
-        //- May beams i and j touch? (nBeams x nBeams)
-        boolList allowed_;
-
-        scalar searchDistance_;
-
-        bool everyIteration_;
-
-        //- Constraint laws of point and line contact (either may be
-        //- absent)
-        autoPtr<beamContactLaw> pointLaw_;
-        autoPtr<beamContactLaw> lineLaw_;
-
-        //- sin of the angles. With one kind: point contact from minAngle,
-        //- line contact below maxAngle. With both: a tracked contact keeps
-        //- its kind over the band between maxAngle and minAngle (the
-        //- hysteresis band); a new one in the band is a point contact from
-        //- its middle angle up, else a line contact
-        scalar sinPointNew_, sinLineNew_;
-        scalar sinPointKeep_, sinLineKeep_;
-
-        //- Line contact: each beam slave in turn (else the slave of a pair
-        //- is slave_ and the master cells take the reaction)
-        bool twoHalfPass_;
-
-        //- Single pass: is beam i the slave of the pair (i, j)?
-        boolList slave_;
+        //- The contact dictionary: pairs, search, kinds and laws
+        const contactSettings settings_;
 
         //- Current centrelines
         PtrList<hermiteCentreline> curves_;
@@ -245,16 +175,10 @@ private:
 
     // Private Member Functions
 
-        //- Read pairs into allowed_ and slave_
-        void readPairs(const dictionary& dict);
-
-        //- Read the pointToPoint and lineToLine sub-dictionaries
-        void readKinds(const dictionary& dict);
-
         //- The law of a pair
         const beamContactLaw& law(const contactPair& p) const
         {
-            return p.line ? lineLaw_() : pointLaw_();
+            return settings_.law(p.line);
         }
 
         //- Number of nodes of pair i whose forces are applied (two-half-pass
@@ -412,19 +336,15 @@ public:
         label nActive() const;
 
         //- Does beam bi pair with any other beam (may contact hold it)?
-        bool paired(const label bi) const;
-
-        //- May the nested updates of this step switch contacts (else
-        //- updateActiveSet does at the converged states)?
-        bool switching() const
+        bool paired(const label bi) const
         {
-            return switchingTrusted_;
+            return settings_.paired(bi);
         }
 
         //- Is the active set updated at every iteration?
         bool everyIteration() const
         {
-            return everyIteration_;
+            return settings_.everyIteration();
         }
 
         //- Update the active set: search, and add the pairs the law makes
@@ -439,10 +359,14 @@ public:
 
         //- After a converged Newton solve: nested multiplier update if a
         //- gap is above gapTolerance, with solver holding the factorised
-        //- tangent of the last iteration; true if the multipliers changed,
-        //- then with the structure's linear response to the change (the
-        //- predictor of the next iteration) in dw, dpsi (else empty)
-        bool updateMultipliersNested
+        //- tangent of the last iteration. updated: the multipliers changed
+        //- (or, inside Newton, a gap is not closed yet), with the
+        //- structure's linear response to the change (the predictor of
+        //- the next iteration) in dw, dpsi (else empty); refused: a
+        //- switching step not trusted (the updates of the step no longer
+        //- switch: the active set follows the law first, then the update
+        //- is made again)
+        nestedUpdate updateMultipliersNested
         (
             beamLinearSolver& solver,
             const beamSystem& system,

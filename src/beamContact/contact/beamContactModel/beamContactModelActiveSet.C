@@ -103,7 +103,8 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     forAll(pairs_, i)
     {
         contactPair& p = pairs_[i];
-        const bool far = !p.valid || kernels_[i].gap > searchDistance_;
+        const bool far =
+            !p.valid || kernels_[i].gap > settings_.searchDistance();
         if ((far && p.lambda == 0) || !p.valid || known(p))
         {
             changed = changed || p.active;

@@ -45,8 +45,8 @@ void Foam::beamContactModel::evaluatePair(const label i)
     );
     p.valid =
         p.line
-      ? (k.sinAngle() <= sinLineKeep_)
-      : (k.sinAngle() >= sinPointKeep_);
+      ? (k.sinAngle() <= settings_.sinLineKeep())
+      : (k.sinAngle() >= settings_.sinPointKeep());
 
     // The forces follow in addPair, for the active pairs only (every
     // evaluation is followed by addTo, which the output reads them from)
@@ -227,7 +227,8 @@ Foam::label Foam::beamContactModel::nodeCell
 Foam::label Foam::beamContactModel::nForcedNodes(const label i) const
 {
     const pointContact& k = kernels_[i];
-    return (pairs_[i].line && twoHalfPass_) ? k.a.size : k.nNodes;
+    return
+        (pairs_[i].line && settings_.twoHalfPass()) ? k.a.size : k.nNodes;
 }
 
 
@@ -280,7 +281,7 @@ void Foam::beamContactModel::sumCellValues
     force.setSize(beams_.nCells());
     gap.setSize(beams_.nCells());
     force = Zero;
-    gap = searchDistance_;
+    gap = settings_.searchDistance();
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];

@@ -101,7 +101,7 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
     tableRow rows;
     const std::string line(" line "), point(" point ");
     label nActive = 0;
-    scalar minGap = searchDistance_;
+    scalar minGap = settings_.searchDistance();
     scalar maxForce = 0;
     forAll(pairs_, i)
     {
@@ -178,7 +178,7 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
 
 void Foam::beamContactModel::writeLineForces(const Time& runTime) const
 {
-    if (!lineLaw_.valid())
+    if (!settings_.line())
     {
         return;
     }
@@ -249,8 +249,8 @@ bool Foam::beamContactModel::readState(const Time& runTime)
         const bool line = (kind[i] == "line");
         if
         (
-            !allowed_[a*beams_.size() + b]
-         || !(line ? lineLaw_.valid() : pointLaw_.valid())
+            !settings_.allowed(a, b)
+         || !(line ? settings_.line() : settings_.point())
         )
         {
             // A pair no longer listed in 'pairs', or of a kind no longer

@@ -227,7 +227,8 @@ void Foam::beamContactModel::warnUpdates() const
 }
 
 
-bool Foam::beamContactModel::updateMultipliersNested
+Foam::beamContactModel::nestedUpdate
+Foam::beamContactModel::updateMultipliersNested
 (
     beamLinearSolver& solver,
     const beamSystem& system,
@@ -277,7 +278,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         {
             warnUpdates();
         }
-        return insideDue;
+        return insideDue ? nestedUpdate::updated : nestedUpdate::none;
     }
 
     // The Newton step on the multipliers, on the structure linearised at
@@ -323,7 +324,8 @@ bool Foam::beamContactModel::updateMultipliersNested
     // move a gap by more than a tenth of a radius (a few contacts holding a
     // soft structure), it is not taken: for the rest of the step the set
     // follows the law at the converged states (beamModel::contactChanged
-    // asks for it first), and the updates do not switch
+    // asks for it, then for the update again), and the updates do not
+    // switch
     if (solved && switching)
     {
         bool trusted = !tooManyOff(due, kind);
@@ -340,7 +342,7 @@ bool Foam::beamContactModel::updateMultipliersNested
         if (!trusted)
         {
             switchingTrusted_ = false;
-            return false;
+            return nestedUpdate::refused;
         }
     }
 
@@ -380,7 +382,7 @@ bool Foam::beamContactModel::updateMultipliersNested
     }
 
     ++updates_;
-    return true;
+    return nestedUpdate::updated;
 }
 
 

@@ -84,14 +84,15 @@ void Foam::beamContactModel::searchPoint
         A, B, s, u, beams_[bA].section().radius(),
         beams_[bB].section().radius(), vector::zero, false, false
     );
-    if (k.gap < searchDistance_ && k.sinAngle() >= sinPointNew_)
+    if (k.gap < settings_.searchDistance()
+     && k.sinAngle() >= settings_.sinPointNew())
     {
         found.append
         (
             contactPair
             {
                 false, bA, bB, s, u, k.d, 0,
-                pointLaw_->active(k.gap, 0), true, false
+                settings_.law(false).active(k.gap, 0), true, false
             }
         );
     }
@@ -132,14 +133,15 @@ void Foam::beamContactModel::searchLine
             A, B, s, u, beams_[bA].section().radius(),
             beams_[bB].section().radius(), vector::zero, true, false
         );
-        if (k.gap < searchDistance_ && k.sinAngle() < sinLineNew_)
+        if (k.gap < settings_.searchDistance()
+         && k.sinAngle() < settings_.sinLineNew())
         {
             found.append
             (
                 contactPair
                 {
                     true, bA, bB, s, u, k.d, 0,
-                    lineLaw_->active(k.gap, 0), true, false
+                    settings_.law(true).active(k.gap, 0), true, false
                 }
             );
         }
@@ -155,29 +157,16 @@ void Foam::beamContactModel::search
 {
     timer_.timeIncrement();
     // Broad phase: boxes of all segments of beams that may touch another
-    const label n = beams_.size();
-    const auto searched = [&](const label bi)
-    {
-        for (label bj = 0; bj < n; ++bj)
-        {
-            if (allowed_[bi*n + bj])
-            {
-                return true;
-            }
-        }
-        return false;
-    };
-
     DynamicList<boundBox> boxes;
     DynamicList<label> group, beamOf, segmentOf;
     forAll(beams_, bi)
     {
-        if (!searched(bi))
+        if (!settings_.paired(bi))
         {
             continue;
         }
         const scalar grow =
-            beams_[bi].section().radius() + 0.5*searchDistance_;
+            beams_[bi].section().radius() + 0.5*settings_.searchDistance();
         const hermiteCentreline& c = curves_[bi];
         for (label k = 0; k < c.nSegments(); ++k)
         {
@@ -197,7 +186,7 @@ void Foam::beamContactModel::search
     for (const labelPair& ij : candidates)
     {
         label i = ij.first(), j = ij.second();
-        if (!allowed_[beamOf[i]*n + beamOf[j]])
+        if (!settings_.allowed(beamOf[i], beamOf[j]))
         {
             continue;
         }
@@ -205,20 +194,21 @@ void Foam::beamContactModel::search
         {
             std::swap(i, j);
         }
-        if (pointLaw_.valid())
+        if (settings_.point())
         {
             searchPoint
             (
                 beamOf[i], segmentOf[i], beamOf[j], segmentOf[j], found
             );
         }
-        if (lineLaw_.valid())
+        if (settings_.line())
         {
             // The slave cells of the segment (its end nodes) on the master
             for (label pass = 0; pass < 2; ++pass)
             {
                 const label a = pass ? j : i, b = pass ? i : j;
-                if (twoHalfPass_ || slave_[beamOf[a]*n + beamOf[b]])
+                if (settings_.twoHalfPass()
+                 || settings_.slave(beamOf[a], beamOf[b]))
                 {
                     searchLine
                     (

@@ -1,0 +1,231 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::contactSettings
+
+Description
+    The contact dictionary of constant/beamProperties, read and checked:
+    which beams may touch (and, in a single pass, which of a pair is
+    slave), the search distance and frequency, and the contact kinds with
+    their constraint laws and angles. With one kind: point contact from
+    minAngle, line contact below maxAngle. With both: a tracked contact
+    keeps its kind over the band between maxAngle and minAngle (the
+    hysteresis band); a new one in the band is a point contact from the
+    band's middle angle up, else a line contact.
+
+Usage
+    Optional sub-dictionary \c contact of constant/beamProperties:
+    \table
+        Property       | Description                     | Required | Default
+        pairs          | all, or a list of beam pairs    | yes      |
+                       | ((beam1 beam2) (beam1 beam3))   |          |
+        searchDistance | margin added to the radii in    | no       | largest
+                       | the search (> 0), m             |          | radius
+        search         | everyStep or everyIteration     | no       | everyStep
+        pointToPoint   | point contact (below)           | one of   |
+        lineToLine     | line contact (\c lineToLine     | the two  |
+                       | below)                          |          |
+    \endtable
+    \c pointToPoint:
+    \table
+        Property       | Description                     | Required | Default
+        minAngle       | smallest crossing angle,        | no       | 20
+                       | degrees, in (0, 90]             |          |
+        law            | linearPenalty, quadraticPenalty | yes      |
+                       | or augmentedLagrangian          |          |
+        penalty        | p_n (> 0), N/m                  | yes      |
+        regularisation | quadraticPenalty: g-bar (> 0), m | quadraticPenalty |
+        gapTolerance   | augmentedLagrangian: g_lim      | augmentedLagrangian |
+                       | (> 0), m                        |          |
+        update         | augmentedLagrangian: nested or  | no       | nested
+                       | insideNewton                    |          |
+        maxUpdates     | augmentedLagrangian: updates    | no       | 50
+                       | per step (> 0)                  |          |
+    \endtable
+    \c lineToLine (the same laws; penalty in N/m^2, force per length):
+    \table
+        Property       | Description                     | Required | Default
+        maxAngle       | largest angle of a line contact, | no      | 10
+                       | degrees, in (0, 90); at most    |          |
+                       | minAngle with pointToPoint      |          |
+        law, penalty, ... | as for pointToPoint          | yes      |
+        passes         | twoHalfPass or singlePass (the  | no       | two-
+                       | first beam of a pair is slave)  |          | HalfPass
+    \endtable
+    Example:
+    \verbatim
+    contact
+    {
+        pairs           all;
+        searchDistance  2e-3;
+        search          everyStep;
+        pointToPoint
+        {
+            minAngle    20;
+            law         linearPenalty;
+            penalty     1e8;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    contactSettings.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactSettings_H
+#define contactSettings_H
+
+#include "beamCollection.H"
+#include "beamContactLaw.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class contactSettings Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactSettings
+{
+    // Private Data
+
+        //- Number of beams
+        label nBeams_;
+
+        //- May beams i and j touch? (nBeams x nBeams)
+        boolList allowed_;
+
+        //- Single pass: is beam i the slave of the pair (i, j)?
+        boolList slave_;
+
+        scalar searchDistance_;
+
+        bool everyIteration_;
+
+        //- Constraint laws of point and line contact (either may be
+        //- absent)
+        autoPtr<beamContactLaw> pointLaw_;
+        autoPtr<beamContactLaw> lineLaw_;
+
+        //- sin of the angles: new and tracked point and line contacts
+        scalar sinPointNew_, sinLineNew_;
+        scalar sinPointKeep_, sinLineKeep_;
+
+        //- Line contact: each beam slave in turn (else the slave of a pair
+        //- is slave_ and the master cells take the reaction)
+        bool twoHalfPass_;
+
+
+    // Private Member Functions
+
+        //- Read pairs into allowed_ and slave_
+        void readPairs(const dictionary& dict, const beamCollection& beams);
+
+        //- Read the pointToPoint and lineToLine sub-dictionaries
+        void readKinds(const dictionary& dict);
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the contact dictionary
+        contactSettings(const dictionary& dict, const beamCollection& beams);
+
+
+    // Member Functions
+
+        //- May beams a and b touch?
+        bool allowed(const label a, const label b) const
+        {
+            return allowed_[a*nBeams_ + b];
+        }
+
+        //- Single pass: is beam a the slave of the pair (a, b)?
+        bool slave(const label a, const label b) const
+        {
+            return slave_[a*nBeams_ + b];
+        }
+
+        //- Does beam a pair with any other beam?
+        bool paired(const label a) const;
+
+        scalar searchDistance() const
+        {
+            return searchDistance_;
+        }
+
+        //- Is the active set updated at every iteration?
+        bool everyIteration() const
+        {
+            return everyIteration_;
+        }
+
+        //- Is there point (line) contact?
+        bool point() const
+        {
+            return pointLaw_.valid();
+        }
+
+        bool line() const
+        {
+            return lineLaw_.valid();
+        }
+
+        //- The law of line or point contacts
+        const beamContactLaw& law(const bool line) const
+        {
+            return line ? lineLaw_() : pointLaw_();
+        }
+
+        //- sin of the smallest angle of a new point contact, and of the
+        //- angle a new line contact is below
+        scalar sinPointNew() const
+        {
+            return sinPointNew_;
+        }
+
+        scalar sinLineNew() const
+        {
+            return sinLineNew_;
+        }
+
+        //- The same for tracked contacts (the hysteresis band)
+        scalar sinPointKeep() const
+        {
+            return sinPointKeep_;
+        }
+
+        scalar sinLineKeep() const
+        {
+            return sinLineKeep_;
+        }
+
+        //- Line contact: each beam slave in turn?
+        bool twoHalfPass() const
+        {
+            return twoHalfPass_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
