@@ -33,7 +33,8 @@ Foam::beamContactModel::beamContactModel
     searchTime_(0),
     contactsFile_(),
     summaryFile_(),
-    step_(beams.nCells())
+    step_(beams.nCells()),
+    trackedLine_(beams.nCells())
 {
     forAll(beams_, bi)
     {

@@ -92,7 +92,7 @@ SourceFiles
 #include "OFstream.H"
 #include "Time.H"
 #include "clockTime.H"
-#include "HashSet.H"
+#include "lineContactIndex.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -109,11 +109,6 @@ public:
 
     //- Outcome of a nested multiplier update
     enum class nestedUpdate { none, updated, refused };
-
-    //- Slave cells of tracked line contacts: (slave beam, master beam,
-    //- slave cell)
-    typedef HashSet<FixedList<label, 3>, Hash<FixedList<label, 3>>>
-        cellSet;
 
 
 private:
@@ -171,6 +166,9 @@ private:
 
         //- Nested update: the linear solve of its step
         multiplierStep step_;
+
+        //- updateActiveSet: the tracked line contacts at their slave cells
+        lineContactIndex trackedLine_;
 
 
     // Private Member Functions
@@ -261,7 +259,7 @@ private:
         void search
         (
             DynamicList<contactPair>& found,
-            const cellSet& trackedLine
+            const lineContactIndex& trackedLine
         ) const;
 
         //- Record a new contact found deeper than the smaller radius
@@ -289,7 +287,7 @@ private:
             const label kA,
             const label bB,
             const label kB,
-            const cellSet& trackedLine,
+            const lineContactIndex& trackedLine,
             DynamicList<contactPair>& found
         ) const;
 

@@ -14,6 +14,7 @@ License
 #include "contactSearch.H"
 #include "StringStream.H"
 #include "HashTable.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -30,24 +31,32 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     // evaluated: a kept pair keeps its kernel, from its index in pairs_)
     DynamicList<contactPair> kept(pairs_.size());
     DynamicList<label> keptFrom(pairs_.size());
-    typedef FixedList<label, 4> bucketKey;
-    HashTable<DynamicList<label>, bucketKey, Hash<bucketKey>> buckets;
-    const auto bucket = [&](const contactPair& p)
+    HashTable<DynamicList<label>, labelPair, Hash<labelPair>> pointBuckets;
+    lineContactIndex& lineIndex = trackedLine_;
+    lineIndex.clear();
+    const auto slaveCell = [&](const label bi, const scalar s)
     {
-        return bucketKey
-        ({
-            p.line, p.beamA, p.beamB,
-            p.line ? label(p.s/curves_[p.beamA].cellLength()) : 0
-        });
+        const beam& b = beams_[bi];
+        return
+            b.start()
+          + min(max(label(s/curves_[bi].cellLength()), 0), b.nCells() - 1);
     };
     const auto known = [&](const contactPair& p)
     {
-        const auto iter = buckets.cfind(bucket(p));
+        const auto same = [&](const label q)
+        {
+            return sameContact(p, kept[q]);
+        };
+        if (p.line)
+        {
+            return lineIndex.any(slaveCell(p.beamA, p.s), p.beamB, same);
+        }
+        const auto iter = pointBuckets.cfind(labelPair(p.beamA, p.beamB));
         if (iter.found())
         {
             for (const label q : *iter)
             {
-                if (sameContact(p, kept[q]))
+                if (same(q))
                 {
                     return true;
                 }
@@ -57,7 +66,14 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     };
     const auto keep = [&](const contactPair& p, const label from)
     {
-        buckets(bucket(p)).append(kept.size());
+        if (p.line)
+        {
+            lineIndex.insert(slaveCell(p.beamA, p.s), p.beamB, kept.size());
+        }
+        else
+        {
+            pointBuckets(labelPair(p.beamA, p.beamB)).append(kept.size());
+        }
         kept.append(p);
         keptFrom.append(from);
     };
@@ -74,9 +90,14 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
                 const label b = pass ? p.beamA : p.beamB;
                 const scalar h = curves_[a].cellLength();
                 const label c = label((pass ? p.u : p.s)/h);
-                for (label k = c - 2; k <= c + 2; ++k)
+                for
+                (
+                    label k = max(c - 2, 0);
+                    k <= min(c + 2, beams_[a].nCells() - 1);
+                    ++k
+                )
                 {
-                    if (buckets.found(bucketKey({true, a, b, k})))
+                    if (lineIndex.found(beams_[a].start() + k, b))
                     {
                         return true;
                     }
@@ -85,7 +106,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             return false;
         }
         const label a = min(p.beamA, p.beamB), b = max(p.beamA, p.beamB);
-        const auto iter = buckets.cfind(bucketKey({false, a, b, 0}));
+        const auto iter = pointBuckets.cfind(labelPair(a, b));
         if (iter.found())
         {
             for (const label q : *iter)
@@ -151,25 +172,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         keep(p, i);
     }
 
-    // New pairs (not at the slave cells of tracked line contacts)
+    // New pairs (not at the slave cells of tracked line contacts: those
+    // in lineIndex now)
     const label nKept = kept.size();
-    cellSet trackedLine;
-    for (const contactPair& p : kept)
-    {
-        if (p.line)
-        {
-            trackedLine.insert
-            (
-                FixedList<label, 3>
-                ({
-                    p.beamA, p.beamB,
-                    label(p.s/curves_[p.beamA].cellLength())
-                })
-            );
-        }
-    }
     DynamicList<contactPair> found;
-    search(found, trackedLine);
+    search(found, lineIndex);
     for (const contactPair& p : found)
     {
         if (!known(p) && !otherKindNear(p))

@@ -105,7 +105,7 @@ void Foam::beamContactModel::searchLine
     const label kA,
     const label bB,
     const label kB,
-    const cellSet& trackedLine,
+    const lineContactIndex& trackedLine,
     DynamicList<contactPair>& found
 ) const
 {
@@ -116,7 +116,7 @@ void Foam::beamContactModel::searchLine
     // tracked (a new pair there would be the same contact)
     for (label c = max(kA - 1, 0); c <= min(kA, A.nSegments() - 2); ++c)
     {
-        if (trackedLine.found(FixedList<label, 3>({bA, bB, c})))
+        if (trackedLine.found(beams_[bA].start() + c, bB))
         {
             continue;
         }
@@ -152,7 +152,7 @@ void Foam::beamContactModel::searchLine
 void Foam::beamContactModel::search
 (
     DynamicList<contactPair>& found,
-    const cellSet& trackedLine
+    const lineContactIndex& trackedLine
 ) const
 {
     timer_.timeIncrement();
