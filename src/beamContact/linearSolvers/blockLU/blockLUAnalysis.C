@@ -33,8 +33,13 @@ namespace
 {
 
 //- The approximate-minimum-degree order (SuiteSparse AMD; Amestoy, Davis
-//- and Duff 1996) of a symmetric graph given by sorted neighbour lists
-Foam::labelList approximateMinimumDegree(const Foam::labelListList& adjacent)
+//- and Duff 1996) of a symmetric graph given by sorted neighbour lists in
+//- compressed rows (row c: index[start[c]] ... index[start[c + 1] - 1])
+Foam::labelList approximateMinimumDegree
+(
+    const Foam::labelList& start,
+    const Foam::labelList& index
+)
 {
     using namespace Foam;
     static_assert
@@ -42,17 +47,7 @@ Foam::labelList approximateMinimumDegree(const Foam::labelListList& adjacent)
         std::is_same<label, int32_t>::value,
         "amd_order takes 32-bit indices"
     );
-    const label n = adjacent.size();
-    labelList start(n + 1, 0);
-    forAll(adjacent, c)
-    {
-        start[c + 1] = start[c] + adjacent[c].size();
-    }
-    labelList index(start[n]);
-    forAll(adjacent, c)
-    {
-        std::copy(adjacent[c].begin(), adjacent[c].end(), &index[start[c]]);
-    }
+    const label n = start.size() - 1;
     labelList order(n);
     const int status = amd_order
     (
@@ -77,30 +72,48 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     const label n = system.nCells();
     const UList<labelPair>& pos = system.positions();
 
-    // Symmetrised block graph without the diagonal
-    labelListList cellCells(n);
+    // Symmetrised block graph without the diagonal, in compressed rows
+    // (each row sorted, without duplicates)
+    labelList start(n + 1, 0);
+    for (const labelPair& p : pos)
     {
-        List<DynamicList<label>> adjacent(n);
+        if (p.first() != p.second())
+        {
+            ++start[p.first() + 1];
+            ++start[p.second() + 1];
+        }
+    }
+    for (label c = 0; c < n; ++c)
+    {
+        start[c + 1] += start[c];
+    }
+    labelList index(start[n]);
+    {
+        labelList next(SubList<label>(start, n));
         for (const labelPair& p : pos)
         {
             if (p.first() != p.second())
             {
-                adjacent[p.first()].append(p.second());
-                adjacent[p.second()].append(p.first());
+                index[next[p.first()]++] = p.second();
+                index[next[p.second()]++] = p.first();
             }
         }
-        forAll(adjacent, c)
+        label end = 0;
+        for (label c = 0; c < n; ++c)
         {
-            std::sort(adjacent[c].begin(), adjacent[c].end());
-            cellCells[c] = labelList
-            (
-                adjacent[c].begin(),
-                std::unique(adjacent[c].begin(), adjacent[c].end())
-            );
+            label* first = index.data() + start[c];
+            label* last = index.data() + start[c + 1];
+            std::sort(first, last);
+            last = std::unique(first, last);
+            start[c] = end;
+            std::copy(first, last, index.data() + end);
+            end += label(last - first);
         }
+        start[n] = end;
+        index.setSize(end);
     }
 
-    order_ = approximateMinimumDegree(cellCells);
+    order_ = approximateMinimumDegree(start, index);
     labelList& rank = rank_;
     rank.setSize(n);
     forAll(order_, i)
@@ -119,8 +132,10 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     for (label i = 0; i < n; ++i)
     {
         mark[i] = i;
-        for (const label c : cellCells[order_[i]])
+        const label row = order_[i];
+        for (label a = start[row]; a < start[row + 1]; ++a)
         {
+            const label c = index[a];
             label j = rank[c];
             if (j >= i)
             {
