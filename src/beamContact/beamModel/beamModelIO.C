@@ -13,7 +13,8 @@ License
 #include "beamModel.H"
 #include "uniformState.H"
 #include "postProcessingFile.H"
-#include "pointIOField.H"
+#include "asciiIOField.H"
+#include "pointField.H"
 #include "StringStream.H"
 #include "charconvNumPut.H"
 
@@ -201,7 +202,7 @@ void Foam::beamModel::readExactState()
 
 void Foam::beamModel::write() const
 {
-    pointIOField points
+    const asciiIOField<point> points
     (
         IOobject
         (
@@ -213,7 +214,7 @@ void Foam::beamModel::write() const
             IOobject::NO_WRITE,
             false
         ),
-        beams_.points()
+        beams_.points()()
     );
     points.write();
 
@@ -228,8 +229,18 @@ void Foam::beamModel::write() const
             for (const beam& b : beams_)
             {
                 os.beginBlock(b.name());
-                os.writeEntry("w", b.w());
-                os.writeEntry("Lambda", b.Lambda());
+                os.writeKeyword("w");
+                if (!asciiIOField<vector>::writeList(os, b.w()))
+                {
+                    os << b.w();
+                }
+                os.endEntry();
+                os.writeKeyword("Lambda");
+                if (!asciiIOField<tensor>::writeList(os, b.Lambda()))
+                {
+                    os << b.Lambda();
+                }
+                os.endEntry();
                 os.endBlock() << nl;
             }
         }
