@@ -38,23 +38,13 @@ protected:
         double v
     ) const override
     {
-        const std::ios_base::fmtflags special =
-            std::ios_base::floatfield | std::ios_base::showpoint
-          | std::ios_base::showpos | std::ios_base::uppercase;
-        const std::streamsize precision = str.precision();
-        if
-        (
-            !(str.flags() & special)
-         && str.width() == 0
-         && precision > 0
-         && precision <= 100
-         && std::use_facet<std::numpunct<char>>(str.getloc())
-               .decimal_point() == '.'
-        )
+        if (Foam::generalFormat(str))
         {
             char buf[128];
-            char* end =
-                Foam::writeGeneral(buf, buf + sizeof(buf), v, int(precision));
+            char* end = Foam::writeGeneral
+            (
+                buf, buf + sizeof(buf), v, int(str.precision())
+            );
             if (end != buf)
             {
                 return std::copy(buf, end, out);
@@ -86,6 +76,22 @@ bool Foam::charconvNumPutInUse()
     (
         &std::use_facet<std::num_put<char>>(std::locale())
     ) != nullptr;
+}
+
+
+bool Foam::generalFormat(const std::ios_base& str)
+{
+    const std::ios_base::fmtflags special =
+        std::ios_base::floatfield | std::ios_base::showpoint
+      | std::ios_base::showpos | std::ios_base::uppercase;
+    const std::streamsize precision = str.precision();
+    return
+        !(str.flags() & special)
+     && str.width() == 0
+     && precision > 0
+     && precision <= 100
+     && std::use_facet<std::numpunct<char>>(str.getloc())
+           .decimal_point() == '.';
 }
 
 

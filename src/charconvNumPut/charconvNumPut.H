@@ -25,9 +25,10 @@ Description
     facet. Streams opened afterwards use it.
 
     writeGeneral and writeInteger give the same characters into a buffer,
-    for tables written row by row (contacts.dat) without a stream call per
-    number. This library is compiled as C++17 and includes no OpenFOAM
-    header (v1912 is C++11); its interface is these four functions.
+    for tables written row by row (contacts.dat) and lists written in one
+    piece (asciiIOField.H) without a stream call per number; generalFormat
+    tells whether a stream writes that format. This library is compiled as C++17 and includes no OpenFOAM
+    header (v1912 is C++11); its interface is these five functions.
 
 SourceFiles
     charconvNumPut.C
@@ -36,6 +37,8 @@ SourceFiles
 
 #ifndef charconvNumPut_H
 #define charconvNumPut_H
+
+#include <ios>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,6 +51,11 @@ void useCharconvNumPut();
 
 //- Does the global locale write numbers with it?
 bool charconvNumPutInUse();
+
+//- Does str write doubles in the general format that writeGeneral gives
+//- (no floatfield, showpoint, showpos or uppercase flag, no field width,
+//- a precision in 1 ... 100, the decimal point '.')?
+bool generalFormat(const std::ios_base& str);
 
 //- Write v into [first, last) as that facet does (general format, the
 //- given significant digits); the end of the characters, or first if they

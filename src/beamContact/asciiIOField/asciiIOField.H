@@ -82,20 +82,11 @@ public:
                 return false;
             }
             std::ostream& out = file->stdStream();
-            const std::ios_base::fmtflags special =
-                std::ios_base::floatfield | std::ios_base::showpoint
-              | std::ios_base::showpos | std::ios_base::uppercase;
-            const int precision = int(out.precision());
-            if
-            (
-                (out.flags() & special) || out.width() != 0
-             || precision <= 0 || precision > 100
-             || std::use_facet<std::numpunct<char>>(out.getloc())
-                    .decimal_point() != '.'
-            )
+            if (!generalFormat(out))
             {
                 return false;
             }
+            const int precision = int(out.precision());
 
             const direction nCmpts = pTraits<Type>::nComponents;
             std::string text;
