@@ -139,15 +139,23 @@ void Foam::beam::addFace
     const label cellR = (fi < nCells_) ? start_ + fi : -1;
 
     // Derivative blocks w.r.t. the unknowns of the left and right cells;
-    // an end node is folded into its cell by the chain rule
-    FixedList<tensor, 4> dn(f.dn), dm(f.dm), drxn(f.drxn);
+    // an end node is folded into its cell by the chain rule (on a copy:
+    // the face's own blocks are those of an interior face)
+    const bool fold = jac && (cellL < 0 || cellR < 0);
+    FixedList<FixedList<tensor, 4>, 3> folded;
+    if (fold)
+    {
+        folded = {f.dn, f.dm, f.drxn};
+    }
+    const FixedList<tensor, 4>& dn = fold ? folded[0] : f.dn;
+    const FixedList<tensor, 4>& dm = fold ? folded[1] : f.dm;
+    const FixedList<tensor, 4>& drxn = fold ? folded[2] : f.drxn;
 
     if (jac && cellL < 0)
     {
         const endNode& b = end_[0];
-        for (FixedList<tensor, 4>* d : {&dn, &dm, &drxn})
+        for (FixedList<tensor, 4>& D : folded)
         {
-            FixedList<tensor, 4>& D = *d;
             D[beamFace::psiR] +=
                 (D[beamFace::wL] & b.Gwpsi) + (D[beamFace::psiL] & b.Gpsipsi);
             D[beamFace::wR] += (D[beamFace::wL] & b.Gww);
@@ -156,9 +164,8 @@ void Foam::beam::addFace
     if (jac && cellR < 0)
     {
         const endNode& b = end_[1];
-        for (FixedList<tensor, 4>* d : {&dn, &dm, &drxn})
+        for (FixedList<tensor, 4>& D : folded)
         {
-            FixedList<tensor, 4>& D = *d;
             D[beamFace::psiL] +=
                 (D[beamFace::wR] & b.Gwpsi) + (D[beamFace::psiR] & b.Gpsipsi);
             D[beamFace::wL] += (D[beamFace::wR] & b.Gww);
