@@ -25,8 +25,7 @@ Description
     dictionary of system/fvSolution. A step that does not converge, or
     after which two beams have passed through each other, is cut back
     (adjustTimeStep yes) or writes the last converged state and stops
-    with a non-zero exit
-    status (loadStepControl).
+    with a non-zero exit status (loadStepControl).
 
 Usage
     \b beamContactFoam [OPTION]
