@@ -167,7 +167,8 @@ private:
         //- Nested update: the linear solve of its step
         multiplierStep step_;
 
-        //- updateActiveSet: the tracked line contacts at their slave cells
+        //- The tracked line contacts at their slave cells (built by
+        //- updateActiveSet, read by its search)
         lineContactIndex trackedLine_;
 
 
@@ -255,12 +256,9 @@ private:
         //- of a cell length)?
         bool sameContact(const contactPair& p, const contactPair& q) const;
 
-        //- New pairs of the broad and narrow phase
-        void search
-        (
-            DynamicList<contactPair>& found,
-            const lineContactIndex& trackedLine
-        ) const;
+        //- New pairs of the broad and narrow phase (none at the slave
+        //- cells of trackedLine_)
+        void search(DynamicList<contactPair>& found) const;
 
         //- Record a new contact found deeper than the smaller radius
         void checkNew(const contactPair& p, const pointContact& k);
@@ -280,14 +278,13 @@ private:
 
         //- New line contacts of the slave cells at the nodes of segment kA
         //- of beam bA with master bB (from its segment kB); slave cells
-        //- in trackedLine are tracked already
+        //- in trackedLine_ are tracked already
         void searchLine
         (
             const label bA,
             const label kA,
             const label bB,
             const label kB,
-            const lineContactIndex& trackedLine,
             DynamicList<contactPair>& found
         ) const;
 

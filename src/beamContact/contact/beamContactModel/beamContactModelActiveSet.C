@@ -32,14 +32,11 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     DynamicList<contactPair> kept(pairs_.size());
     DynamicList<label> keptFrom(pairs_.size());
     HashTable<DynamicList<label>, labelPair, Hash<labelPair>> pointBuckets;
-    lineContactIndex& lineIndex = trackedLine_;
-    lineIndex.clear();
-    const auto slaveCell = [&](const label bi, const scalar s)
+    trackedLine_.clear();
+    const auto slaveCell = [&](const contactPair& p)
     {
-        const beam& b = beams_[bi];
-        return
-            b.start()
-          + min(max(label(s/curves_[bi].cellLength()), 0), b.nCells() - 1);
+        scalar xi;
+        return cellOf(p.beamA, p.s, xi);
     };
     const auto known = [&](const contactPair& p)
     {
@@ -49,7 +46,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
         };
         if (p.line)
         {
-            return lineIndex.any(slaveCell(p.beamA, p.s), p.beamB, same);
+            return trackedLine_.any(slaveCell(p), p.beamB, same);
         }
         const auto iter = pointBuckets.cfind(labelPair(p.beamA, p.beamB));
         if (iter.found())
@@ -68,7 +65,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     {
         if (p.line)
         {
-            lineIndex.insert(slaveCell(p.beamA, p.s), p.beamB, kept.size());
+            trackedLine_.insert(slaveCell(p), p.beamB, kept.size());
         }
         else
         {
@@ -97,7 +94,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
                     ++k
                 )
                 {
-                    if (lineIndex.found(beams_[a].start() + k, b))
+                    if (trackedLine_.found(beams_[a].start() + k, b))
                     {
                         return true;
                     }
@@ -173,10 +170,10 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
     }
 
     // New pairs (not at the slave cells of tracked line contacts: those
-    // in lineIndex now)
+    // in trackedLine_ now)
     const label nKept = kept.size();
     DynamicList<contactPair> found;
-    search(found, lineIndex);
+    search(found);
     for (const contactPair& p : found)
     {
         if (!known(p) && !otherKindNear(p))

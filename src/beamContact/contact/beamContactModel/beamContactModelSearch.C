@@ -105,7 +105,6 @@ void Foam::beamContactModel::searchLine
     const label kA,
     const label bB,
     const label kB,
-    const lineContactIndex& trackedLine,
     DynamicList<contactPair>& found
 ) const
 {
@@ -116,7 +115,7 @@ void Foam::beamContactModel::searchLine
     // tracked (a new pair there would be the same contact)
     for (label c = max(kA - 1, 0); c <= min(kA, A.nSegments() - 2); ++c)
     {
-        if (trackedLine.found(beams_[bA].start() + c, bB))
+        if (trackedLine_.found(beams_[bA].start() + c, bB))
         {
             continue;
         }
@@ -149,11 +148,7 @@ void Foam::beamContactModel::searchLine
 }
 
 
-void Foam::beamContactModel::search
-(
-    DynamicList<contactPair>& found,
-    const lineContactIndex& trackedLine
-) const
+void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
 {
     timer_.timeIncrement();
     // Broad phase: boxes of all segments of beams that may touch another
@@ -213,7 +208,7 @@ void Foam::beamContactModel::search
                     searchLine
                     (
                         beamOf[a], segmentOf[a], beamOf[b], segmentOf[b],
-                        trackedLine, found
+                        found
                     );
                 }
             }
