@@ -180,8 +180,19 @@ bool Foam::newtonSolver::solve
         Lmax = max(Lmax, b.length());
     }
 
+    // maxIterations bounds each Newton solve: a change of the contact
+    // set or of the multipliers starts a new one (its iterations are
+    // those of the update, not of a step that is too large); at most
+    // maxSolves of them in a step
     bool confirm = false;
-    for (iterations_ = 1; iterations_ <= maxIterations_; ++iterations_)
+    label solveStart = 0;
+    label solves = 1;
+    for
+    (
+        iterations_ = 1;
+        iterations_ - solveStart <= maxIterations_;
+        ++iterations_
+    )
     {
         timer_.timeIncrement();
         beamSystem& system = model.assemble
@@ -268,9 +279,13 @@ bool Foam::newtonSolver::solve
                 passThrough_ = model.contactPassThrough(t);
                 return passThrough_.empty();
             }
+            if (changed && ++solves <= maxSolves)
+            {
+                solveStart = iterations_;
+            }
         }
     }
-    iterations_ = maxIterations_;
+    --iterations_;
     return false;
 }
 
@@ -309,7 +324,8 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
     else
     {
         os  << "Newton did not converge at time " << time << " within "
-            << maxIterations_ << " iterations (last |R| = " << residual_
+            << maxIterations_ << " iterations of a Newton solve (iteration "
+            << iterations_ << " of the step, last |R| = " << residual_
             << ", |phi| = " << correction_ << ").";
     }
     return os.str();

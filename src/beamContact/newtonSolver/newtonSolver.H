@@ -46,7 +46,7 @@ Usage
     loadStepControl):
     \table
         Property            | Description                   | Required | Default
-        maxIterations       | iterations per step (> 0)     | no       | 25
+        maxIterations       | iterations of one Newton solve (> 0); a change of the contact set or multipliers starts a new solve, at most 200 in a step | no | 25
         residualTolerance   | absolute tolerance on |R| (N, N m) | no  | none
         relativeTolerance   | tolerance on |R_F|, |R_M| relative to S, S L | no | 1e-8 without residualTolerance, else none
         correctionTolerance | tolerance on |phi| (m, rad) | with residualTolerance alone | relativeTolerance (L, 1 rad)
@@ -96,6 +96,11 @@ namespace Foam
 
 class newtonSolver
 {
+    //- Newton solves of a step (one, and one more per change of the
+    //- contact set or of the multipliers)
+    static const label maxSolves = 200;
+
+
     // Private Data
 
         label maxIterations_;
