@@ -36,14 +36,20 @@ contactCase()
     rm -rf "$dir/constant/polyMesh"
     sed -i "s/start       (0 1.1284e-2 -0.5);/start       $2;/; s/direction   (0 0 1);/direction   $3;/" \
         "$dir/constant/beamProperties"
+    # an edit that matched nothing would check the unmoved beams: stop
+    grep -qF "start       $2;" "$dir/constant/beamProperties" \
+     && grep -qF "direction   $3;" "$dir/constant/beamProperties" \
+     || { echo "FAIL  $1: the edit of beamProperties matched nothing (has the tutorial changed?)"; exit 1; }
     if [ "${4:-}" = free ]
     then
-        python3 - "$dir" <<'PYEOF'
+        python3 - "$dir" <<'PYEOF' || exit 1
 import re, sys
 for field in ("W", "Theta"):
     path = sys.argv[1] + "/0/" + field
     text = open(path).read()
-    text = re.sub(r"beam1_end\s*\{[^}]*\}", "beam1_end { type free; }", text)
+    text, n = re.subn(r"beam1_end\s*\{[^}]*\}", "beam1_end { type free; }", text)
+    if n != 1:
+        sys.exit("FAIL  free end: no beam1_end entry in 0/" + field)
     open(path, "w").write(text)
 PYEOF
     fi
@@ -56,6 +62,8 @@ contactCase contactClampedEnd "(0.013 1.05e-2 -0.99)" "(0.1 0 1)"
 contactCase contactBeamEnd "(0.013 1.05e-2 -0.5)" "(0.3 0 1)"
 sed -i "0,/length      1;/! s/length      1;/length      0.518;/" \
     "$run/tangent_contactBeamEnd/constant/beamProperties"
+grep -qF "length      0.518;" "$run/tangent_contactBeamEnd/constant/beamProperties" \
+ || { echo "FAIL  contactBeamEnd: the edit of beamProperties matched nothing"; exit 1; }
 mkdir -p "$run/tangent_contactBeamEnd/0/uniform"
 cat > "$run/tangent_contactBeamEnd/0/uniform/contactState" <<'EOF2'
 FoamFile { version 2.0; format ascii; class dictionary; object contactState; }
@@ -69,15 +77,40 @@ for passes in twoHalfPass singlePass
 do
     contactCase lineContact_$passes "(-0.5 1.05e-2 0.003)" "(1 0 0.02)"
     python3 - "$run/tangent_lineContact_$passes/constant/beamProperties" \
-        $passes <<'PYEOF'
+        $passes <<'PYEOF' || exit 1
 import re, sys
 text = open(sys.argv[1]).read()
-text = re.sub(r"pointToPoint\s*\{[^}]*\}", "lineToLine { maxAngle 10;"
-              " law quadraticPenalty; penalty 1e9; regularisation 1e-3;"
-              " passes %s; }" % sys.argv[2], text)
+text, n = re.subn(r"pointToPoint\s*\{[^}]*\}", "lineToLine { maxAngle 10;"
+                 " law quadraticPenalty; penalty 1e9; regularisation 1e-3;"
+                 " passes %s; }" % sys.argv[2], text)
+if n != 1:
+    sys.exit("FAIL  lineContact: no pointToPoint entry to replace")
 open(sys.argv[1], "w").write(text)
 PYEOF
 done
+
+# surfaceCase <name> <surface entry>: the simply supported beam pressed
+# into a rigid surface (quadratic penalty 1e9 N/m^2: the contact blocks
+# dominate dn/dw, and the turning of the normal, f H, is 10-20 % of them
+# on the cylinders)
+surfaceCase()
+{
+    local dir=$run/tangent_$1
+    rm -rf "$dir" && mkdir -p "$dir"
+    cp -r tutorials/beams/simplySupported/{0,constant,system} "$dir"
+    rm -rf "$dir/constant/polyMesh"
+    python3 - "$dir/constant/beamProperties" "$2" <<'PYEOF' || exit 1
+import sys
+path, surface = sys.argv[1], sys.argv[2]
+text = open(path).read().rstrip()
+text += ("\ncontact { pairs none; surfaces { %s law quadraticPenalty;"
+         " penalty 1e9; regularisation 1e-3; } } }\n" % surface)
+open(path, "w").write(text)
+PYEOF
+}
+surfaceCase surfacePlane "floor { type plane; point (0 -0.04 0); normal (0.1 1 0.2);"
+surfaceCase surfaceCylinder "drum { type cylinder; point (0.5 -0.33 0); axis (0 0.3 1); radius 0.3;"
+surfaceCase surfacePipe "pipe { type cylinder; point (0.5 0.25 0.1); axis (0.2 0 1); radius 0.29; side inside;"
 
 # supportsCase <name> <start W> <start Theta> <end W> <end Theta>
 supportsCase()
@@ -86,7 +119,7 @@ supportsCase()
     rm -rf "$dir" && mkdir -p "$dir"
     cp -r tutorials/beams/arcCantilever/{0,constant,system} "$dir"
     rm -rf "$dir/constant/polyMesh"
-    python3 - "$dir" "$2" "$3" "$4" "$5" <<'PYEOF'
+    python3 - "$dir" "$2" "$3" "$4" "$5" <<'PYEOF' || exit 1
 import sys
 sys.path.insert(0, "tests/lib")
 import beamcase as bc
@@ -108,7 +141,7 @@ supportsCase supportsTwistEnd \
     "type fixedDisplacement; displacement constant (0 0 0);" \
     "type fixedTwist;"
 
-for c in arcCantilever rollUp followerLoad supportsTwistStart supportsTwistEnd contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass
+for c in arcCantilever rollUp followerLoad supportsTwistStart supportsTwistEnd contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass surfacePlane surfaceCylinder surfacePipe
 do
     dir=$run/tangent_$c
     if [ ! -d "$dir" ]
@@ -120,12 +153,12 @@ do
     (cd "$dir" && beamMesh > log.beamMesh 2>&1) || { echo "FAIL  $c: beamMesh failed (see $dir/log.beamMesh)"; status=1; continue; }
     scale=1 rotation=0.5 time=()
     [ $c = rollUp ] && scale=0.1
-    case $c in contact*|lineContact*) scale=2e-3 rotation=0.05 time=(-time 0) ;; esac
+    case $c in contact*|lineContact*|surface*) scale=2e-3 rotation=0.05 time=(-time 0) ;; esac
     if out=$(testBeamTangent -case "$dir" -displacement $scale -rotation $rotation "${time[@]}" 2>&1)
     then
         blocks=$(echo "$out" | sed -n 's/^\(d[nm]\/d[a-z]*\):.*relative difference = \(.*\)/\1 \2/p' | tr '\n' ',' | sed 's/,$//; s/,/, /g')
         contacts=$(echo "$out" | sed -n 's/^active contacts: //p')
-        case $c in contact*|lineContact*)
+        case $c in contact*|lineContact*|surface*)
             [ "${contacts:-0}" -ge 1 ] || { echo "FAIL  $c: no active contact"; status=1; continue; } ;;
         esac
         echo "ok    $c: $(echo "$out" | grep 'largest relative difference')${contacts:+, $contacts active contact(s)} (per block kind, each against its own largest entry: $blocks)"

@@ -64,7 +64,10 @@ int main(int argc, char *argv[])
     const beamSystem& sys = model.assemble(t, true);
     if (model.contact().valid())
     {
-        Info<< "active contacts: " << model.contact()->nActive() << nl;
+        const label nSurface =
+            model.surfaces().valid() ? model.surfaces()->nActive() : 0;
+        Info<< "active contacts: " << model.contact()->nActive() + nSurface
+            << nl;
     }
     scalarSquareMatrix J(n, Zero);
     forAll(sys.blocks(), bi)

@@ -136,6 +136,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     thetaStored_(beams_.size()),
     thetaEndStored_(beams_.size()),
     contact_(),
+    surfaces_(),
+    contactOutput_(),
     contactForce_(),
     contactGap_(),
     endsFile_()
@@ -151,12 +153,30 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
     if (properties_.found("contact"))
     {
-        contact_.reset
-        (
-            new beamContactModel
+        const dictionary& contactDict =
+            dictionaryChecks::subDict(properties_, "contact");
+        contact_.reset(new beamContactModel(contactDict, beams_));
+        if (contactDict.found("surfaces"))
+        {
+            surfaces_.reset
             (
-                dictionaryChecks::subDict(properties_, "contact"),
-                beams_
+                new surfaceContact
+                (
+                    contactDict,
+                    beams_,
+                    mesh.time(),
+                    contact_->searchDistance()
+                )
+            );
+        }
+        contactOutput_.reset
+        (
+            new contactOutput
+            (
+                beams_,
+                contact_.get(),
+                surfaces_.get(),
+                contact_->searchDistance()
             )
         );
         contactForce_.reset
@@ -210,7 +230,10 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     // A beam that cannot be held through contact must be held by its ends
     forAll(beams_, bi)
     {
-        if (!contact_.valid() || !contact_->paired(bi))
+        const bool held =
+            (contact_.valid() && contact_->paired(bi))
+         || (surfaces_.valid() && surfaces_->touches(bi));
+        if (!held)
         {
             beams_[bi].checkSupports();
         }
@@ -232,6 +255,11 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         {
             contact_->updateActiveSet(true);
         }
+    }
+    if (surfaces_.valid() && !surfaces_->readState(mesh.time()))
+    {
+        surfaces_->evaluate(mesh.time().value());
+        surfaces_->updateActiveSet(true);
     }
     storeState();
 }
@@ -275,17 +303,41 @@ Foam::beamSystem& Foam::beamModel::assemble
         contact_->updateMultipliersInside(iteration);
         contact_->addTo(system_, jac);
     }
+    if (surfaces_.valid())
+    {
+        surfaces_->evaluate(t);
+        if
+        (
+            iteration == 2
+         || (iteration > 2 && contact_->everyIteration())
+        )
+        {
+            surfaces_->updateActiveSet(false);
+        }
+        surfaces_->updateMultipliersInside(iteration);
+        surfaces_->addTo(system_, jac);
+    }
     return system_;
 }
 
 
 bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
 {
-    if (!contact_.valid())
+    if (contact_.valid() && beamPairsChanged(solver))
     {
-        return false;
+        return true;
     }
+    return
+        surfaces_.valid()
+     && (
+            surfaces_->updateActiveSet(true)
+         || surfaces_->updateMultipliersNested()
+        );
+}
 
+
+bool Foam::beamModel::beamPairsChanged(beamLinearSolver& solver)
+{
     // The active set, then the nested multiplier update; once more if the
     // update did not trust itself to switch contacts (the law then
     // switches them first)
@@ -318,7 +370,12 @@ bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
 
 Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
 {
-    return contact_.valid() ? contact_->passThrough(t) : string();
+    string message(contact_.valid() ? contact_->passThrough(t) : string());
+    if (message.empty() && surfaces_.valid())
+    {
+        message = surfaces_->passThrough(t);
+    }
+    return message;
 }
 
 
@@ -384,6 +441,10 @@ void Foam::beamModel::storeState()
     {
         contact_->storeState();
     }
+    if (surfaces_.valid())
+    {
+        surfaces_->storeState();
+    }
 }
 
 
@@ -397,6 +458,10 @@ void Foam::beamModel::restoreState()
     if (contact_.valid())
     {
         contact_->restoreState();
+    }
+    if (surfaces_.valid())
+    {
+        surfaces_->restoreState();
     }
     // Re-evaluate end nodes and faces of the restored state
     assemble(mesh_.time().value(), false);

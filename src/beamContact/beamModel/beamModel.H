@@ -32,6 +32,8 @@ SourceFiles
 #include "beamCollection.H"
 #include "beamSystem.H"
 #include "beamContactModel.H"
+#include "surfaceContact.H"
+#include "contactOutput.H"
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
@@ -77,6 +79,8 @@ class beamModel
 
         //- Contact (if constant/beamProperties has a contact dictionary)
         autoPtr<beamContactModel> contact_;
+        autoPtr<surfaceContact> surfaces_;
+        autoPtr<contactOutput> contactOutput_;
         autoPtr<volVectorField> contactForce_;
         autoPtr<volScalarField> contactGap_;
 
@@ -113,6 +117,9 @@ class beamModel
         //- Patch index of an end patch of a beam
         label endPatch(const beam& b, const label e) const;
 
+        //- The beam-beam part of contactChanged
+        bool beamPairsChanged(beamLinearSolver& solver);
+
 
 public:
 
@@ -143,6 +150,12 @@ public:
         const autoPtr<beamContactModel>& contact() const
         {
             return contact_;
+        }
+
+        //- The contacts with rigid surfaces (invalid if the case has none)
+        const autoPtr<surfaceContact>& surfaces() const
+        {
+            return surfaces_;
         }
 
         //- Residual and (if jac) Jacobian of all beams and contacts at

@@ -87,6 +87,14 @@ void Foam::beamModel::updateFields()
             contactForce_->primitiveFieldRef(),
             contactGap_->primitiveFieldRef()
         );
+        if (surfaces_.valid())
+        {
+            surfaces_->addCellValues
+            (
+                contactForce_->primitiveFieldRef(),
+                contactGap_->primitiveFieldRef()
+            );
+        }
         contactForce_->correctBoundaryConditions();
         contactGap_->correctBoundaryConditions();
         forAll(mesh_.boundary(), patchi)
@@ -151,7 +159,11 @@ void Foam::beamModel::writeStep()
 
     if (contact_.valid())
     {
-        contact_->writeStep(mesh_.time());
+        contactOutput_->writeStep(mesh_.time());
+    }
+    if (surfaces_.valid())
+    {
+        surfaces_->writeStep(mesh_.time());
     }
 }
 
@@ -249,7 +261,11 @@ void Foam::beamModel::write() const
     if (contact_.valid())
     {
         contact_->writeState(mesh_.time());
-        contact_->writeLineForces(mesh_.time());
+        contactOutput_->writeLineForces(mesh_.time());
+    }
+    if (surfaces_.valid())
+    {
+        surfaces_->write(mesh_.time());
     }
 }
 

@@ -31,8 +31,6 @@ Foam::beamContactModel::beamContactModel
     switchingTrusted_(true),
     timer_(),
     searchTime_(0),
-    contactsFile_(),
-    summaryFile_(),
     step_(beams.nCells()),
     trackedLine_(beams.nCells())
 {

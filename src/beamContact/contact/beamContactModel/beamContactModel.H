@@ -99,6 +99,8 @@ SourceFiles
 namespace Foam
 {
 
+class contactTable;
+
 /*---------------------------------------------------------------------------*\
                        Class beamContactModel Declaration
 \*---------------------------------------------------------------------------*/
@@ -159,10 +161,6 @@ private:
         //- Message of a new contact found deeper than a radius in the
         //- current step (empty if none)
         string newTooDeep_;
-
-        //- Output files (opened at the first writeStep)
-        autoPtr<OFstream> contactsFile_;
-        autoPtr<OFstream> summaryFile_;
 
         //- Nested update: the linear solve of its step
         multiplierStep step_;
@@ -381,15 +379,31 @@ public:
         //- Contact force and smallest gap per cell (global numbering)
         void cellValues(vectorField& force, scalarField& gap) const;
 
-        //- Append the active contacts and a summary line of the step
-        void writeStep(const Time& runTime);
+        //- The rows of the active contacts in contacts.dat, and their
+        //- part of the summary
+        void writeRows(const Time& runTime, contactTable& rows) const;
 
         //- Write the tracked pairs to <time>/uniform/contactState
         void writeState(const Time& runTime) const;
 
-        //- Write postProcessing/lineForce/<time>/<beam>.dat (cases with line
-        //- contact)
-        void writeLineForces(const Time& runTime) const;
+        //- Is there line contact?
+        bool line() const
+        {
+            return settings_.line();
+        }
+
+        //- searchDistance of the contact dictionary
+        scalar searchDistance() const
+        {
+            return settings_.searchDistance();
+        }
+
+        //- Line forces (the node forces of the line contacts) and the
+        //- smallest gaps of their slave cells, per cell (global numbering)
+        void lineCellValues(vectorField& force, scalarField& gap) const
+        {
+            sumCellValues(force, gap, true);
+        }
 
         //- Wall-clock seconds of the search so far
         scalar searchTime() const

@@ -247,6 +247,10 @@ Foam::label Foam::beamContactModel::cellOf
 
 void Foam::beamContactModel::evaluate()
 {
+    if (!settings_.beamPairs())
+    {
+        return;
+    }
     forAll(beams_, bi)
     {
         curves_[bi].update(beams_[bi]);

@@ -15,94 +15,17 @@ License
 #include "postProcessingFile.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
-#include "charconvNumPut.H"
-
-#include <string>
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- A line of a table built in a buffer, numbers as the streams write them
-//- at 12 digits (one stream call per row instead of one per number: the
-//- contacts of the 8 pi twist are 100 000 rows)
-class tableRow
-{
-    std::string s_;
-
-public:
-
-    tableRow& operator<<(const double v)
-    {
-        char buf[64];
-        char* end = Foam::writeGeneral(buf, buf + sizeof(buf), v, 12);
-        s_.append(buf, end);
-        return *this;
-    }
-
-    tableRow& operator<<(const Foam::label v)
-    {
-        char buf[32];
-        char* end = Foam::writeInteger(buf, buf + sizeof(buf), v);
-        s_.append(buf, end);
-        return *this;
-    }
-
-    tableRow& operator<<(const std::string& text)
-    {
-        s_ += text;
-        return *this;
-    }
-
-    tableRow& operator<<(const char c)
-    {
-        s_ += c;
-        return *this;
-    }
-
-    //- Write the rows so far to os and start again
-    void writeTo(Foam::OFstream& os)
-    {
-        os.stdStream().write(s_.data(), s_.size());
-        s_.clear();
-    }
-};
-
-} // End anonymous namespace
-
+#include "contactTable.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::writeStep(const Time& runTime)
+void Foam::beamContactModel::writeRows
+(
+    const Time& runTime,
+    contactTable& rows
+) const
 {
-    if (!contactsFile_.valid())
-    {
-        contactsFile_ = postProcessingFile
-        (
-            runTime,
-            "contacts.dat",
-            "# Active contacts per converged step: cells from 0 along each"
-            " beam, xi in [-1, 1] in the cell, gap (m, < 0 penetrating),"
-            " normal force (N), force on beamA (N)\n"
-            "# time type beamA cellA xiA beamB cellB xiB gap force fx fy fz"
-        );
-        summaryFile_ = postProcessingFile
-        (
-            runTime,
-            "contactSummary.dat",
-            "# Per converged step: active contacts, smallest gap of the"
-            " active contacts (m; searchDistance if none), largest normal"
-            " force (N), multiplier updates\n"
-            "# time active minGap maxForce updates"
-        );
-    }
-
-    tableRow rows;
     const std::string line(" line "), point(" point ");
-    label nActive = 0;
-    scalar minGap = settings_.searchDistance();
-    scalar maxForce = 0;
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
@@ -122,18 +45,9 @@ void Foam::beamContactModel::writeStep(const Time& runTime)
             << beams_[p.beamB].name() << ' ' << cB << ' ' << xiB << ' '
             << k.gap << ' ' << f << ' '
             << k.F.x() << ' ' << k.F.y() << ' ' << k.F.z() << '\n';
-        ++nActive;
-        minGap = min(minGap, k.gap);
-        maxForce = max(maxForce, f);
+        rows.count(k.gap, f);
     }
-    OFstream& os = contactsFile_();
-    rows.writeTo(os);
-    os.flush();
-
-    OFstream& sum = summaryFile_();
-    sum.precision(12);
-    sum << runTime.value() << ' ' << nActive << ' ' << minGap << ' '
-        << maxForce << ' ' << stepUpdates_ << endl;
+    rows.updates += stepUpdates_;
 }
 
 
@@ -173,43 +87,6 @@ void Foam::beamContactModel::writeState(const Time& runTime) const
             os.writeEntry("active", active);
         }
     );
-}
-
-
-void Foam::beamContactModel::writeLineForces(const Time& runTime) const
-{
-    if (!settings_.line())
-    {
-        return;
-    }
-
-    // Line force per unit length on every cell (the node forces of the
-    // line contacts), and the smallest gap of its slave cell contacts
-    vectorField force;
-    scalarField gap;
-    sumCellValues(force, gap, true);
-
-    const fileName dir
-    (
-        runTime.globalPath()/"postProcessing"/"lineForce"/runTime.timeName()
-    );
-    mkDir(dir);
-    for (const beam& b : beams_)
-    {
-        OFstream os(dir/(b.name() + ".dat"));
-        os.precision(12);
-        os  << "# Line contact force (N/m) and gap (m; searchDistance where"
-            << " none) of beam " << b.name() << " at time "
-            << runTime.timeName() << ", s the reference arc length of the"
-            << " cell centre" << nl << "# s fx fy fz f gap" << nl;
-        for (label i = 0; i < b.nCells(); ++i)
-        {
-            const label c = b.start() + i;
-            const vector f(force[c]/b.cellLength());
-            os  << (i + 0.5)*b.cellLength() << ' ' << f.x() << ' ' << f.y()
-                << ' ' << f.z() << ' ' << mag(f) << ' ' << gap[c] << nl;
-        }
-    }
 }
 
 

@@ -31,13 +31,18 @@ void Foam::contactSettings::readPairs
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'pairs' is missing in dictionary " << dict.name()
-            << nl << "Valid forms: 'pairs all;' or a list of beam pairs,"
-            << " 'pairs ((beam1 beam2) (beam1 beam3));'" << nl
+            << nl << "Valid forms: 'pairs all;', a list of beam pairs,"
+            << " 'pairs ((beam1 beam2) (beam1 beam3));', or 'pairs none;'"
+            << " (only surfaces)" << nl
             << exit(FatalIOError);
     }
 
     ITstream& is = dict.lookup("pairs");
     const token first(is);
+    if (first.isWord() && first.wordToken() == "none")
+    {
+        return;
+    }
     if (first.isWord() && first.wordToken() == "all")
     {
         for (label i = 0; i < n; ++i)
@@ -54,7 +59,8 @@ void Foam::contactSettings::readPairs
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'pairs' in dictionary " << dict.name() << " must be"
-            << " 'all' or a list of beam pairs ((beam1 beam2) ...), found "
+            << " 'all', 'none' or a list of beam pairs ((beam1 beam2) ...),"
+            << " found "
             << first.info() << nl << exit(FatalIOError);
     }
     is.putBack(first);
@@ -126,7 +132,7 @@ void Foam::contactSettings::readKinds(const dictionary& dict)
                 d, "passes", "twoHalfPass", {"singlePass", "twoHalfPass"}
             ) == "twoHalfPass";
     }
-    if (!pointLaw_.valid() && !lineLaw_.valid())
+    if (!pointLaw_.valid() && !lineLaw_.valid() && beamPairs_)
     {
         FatalIOErrorInFunction(dict)
             << "Dictionary " << dict.name() << " needs a contact kind:"
@@ -174,14 +180,31 @@ Foam::contactSettings::contactSettings
     sinLineNew_(0),
     sinPointKeep_(1),
     sinLineKeep_(0),
-    twoHalfPass_(true)
+    twoHalfPass_(true),
+    beamPairs_(false)
 {
     dictionaryChecks::checkKeywords
     (
         dict,
-        {"pairs", "searchDistance", "search", "pointToPoint", "lineToLine"}
+        {
+            "pairs", "searchDistance", "search", "pointToPoint",
+            "lineToLine", "surfaces"
+        }
     );
     readPairs(dict, beams);
+    beamPairs_ = false;
+    for (label bi = 0; bi < nBeams_; ++bi)
+    {
+        beamPairs_ = beamPairs_ || paired(bi);
+    }
+    if (!beamPairs_ && !dict.found("surfaces"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " has 'pairs none' and no"
+            << " 'surfaces': nothing can touch. Give beam pairs ('pairs"
+            << " all;' or a list) or surfaces, or remove 'contact'" << nl
+            << exit(FatalIOError);
+    }
 
     scalar Rmax = 0;
     for (const beam& b : beams)

@@ -25,14 +25,18 @@ Usage
     Optional sub-dictionary \c contact of constant/beamProperties:
     \table
         Property       | Description                     | Required | Default
-        pairs          | all, or a list of beam pairs    | yes      |
-                       | ((beam1 beam2) (beam1 beam3))   |          |
+        pairs          | all, a list of beam pairs       | yes      |
+                       | ((beam1 beam2) (beam1 beam3)),  |          |
+                       | or none (only surfaces)         |          |
         searchDistance | margin added to the radii in    | no       | largest
                        | the search (> 0), m             |          | radius
         search         | everyStep or everyIteration     | no       | everyStep
         pointToPoint   | point contact (below)           | one of   |
         lineToLine     | line contact (\c lineToLine     | the two  |
-                       | below)                          |          |
+                       | below)                          | (with pairs) |
+        surfaces       | rigid surfaces, one             | no       |
+                       | sub-dictionary each             |          |
+                       | (rigidSurface.H)                |          |
     \endtable
     \c pointToPoint:
     \table
@@ -126,6 +130,9 @@ class contactSettings
         //- is slave_ and the master cells take the reaction)
         bool twoHalfPass_;
 
+        //- Are any beams paired (else pairs none: surfaces only)?
+        bool beamPairs_;
+
 
     // Private Member Functions
 
@@ -160,6 +167,12 @@ public:
 
         //- Does beam a pair with any other beam?
         bool paired(const label a) const;
+
+        //- Are any beams paired (else pairs none: surfaces only)?
+        bool beamPairs() const
+        {
+            return beamPairs_;
+        }
 
         scalar searchDistance() const
         {

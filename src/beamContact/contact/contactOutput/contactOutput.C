@@ -1,0 +1,128 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "contactOutput.H"
+#include "contactTable.H"
+#include "postProcessingFile.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::contactOutput::contactOutput
+(
+    const beamCollection& beams,
+    const beamContactModel* beamPairs,
+    const surfaceContact* surfaces,
+    const scalar noGap
+)
+:
+    beams_(beams),
+    beamPairs_(beamPairs),
+    surfaces_(surfaces),
+    noGap_(noGap),
+    contactsFile_(),
+    summaryFile_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::contactOutput::writeStep(const Time& runTime)
+{
+    if (!contactsFile_.valid())
+    {
+        contactsFile_ = postProcessingFile
+        (
+            runTime,
+            "contacts.dat",
+            "# Active contacts per converged step: cells from 0 along each"
+            " beam, xi in [-1, 1] in the cell, gap (m, < 0 penetrating),"
+            " normal force (N), force on beamA (N)\n"
+            "# time type beamA cellA xiA beamB cellB xiB gap force fx fy fz"
+        );
+        summaryFile_ = postProcessingFile
+        (
+            runTime,
+            "contactSummary.dat",
+            "# Per converged step: active contacts, smallest gap of the"
+            " active contacts (m; searchDistance if none), largest normal"
+            " force (N), multiplier updates\n"
+            "# time active minGap maxForce updates"
+        );
+    }
+
+    contactTable rows(noGap_);
+    if (beamPairs_)
+    {
+        beamPairs_->writeRows(runTime, rows);
+    }
+    if (surfaces_)
+    {
+        surfaces_->writeRows(runTime, rows);
+    }
+    OFstream& os = contactsFile_();
+    rows.writeTo(os);
+    os.flush();
+
+    OFstream& sum = summaryFile_();
+    sum.precision(12);
+    sum << runTime.value() << ' ' << rows.nActive << ' ' << rows.minGap
+        << ' ' << rows.maxForce << ' ' << rows.updates << endl;
+}
+
+
+void Foam::contactOutput::writeLineForces(const Time& runTime) const
+{
+    if (!surfaces_ && !(beamPairs_ && beamPairs_->line()))
+    {
+        return;
+    }
+
+    // Line force per unit length on every cell (the node forces of the
+    // line contacts and the forces of the surfaces), and the smallest gap
+    // of its contacts
+    vectorField force(beams_.nCells(), Zero);
+    scalarField gap(beams_.nCells(), noGap_);
+    if (beamPairs_)
+    {
+        beamPairs_->lineCellValues(force, gap);
+    }
+    if (surfaces_)
+    {
+        surfaces_->addCellValues(force, gap);
+    }
+
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/"lineForce"/runTime.timeName()
+    );
+    mkDir(dir);
+    for (const beam& b : beams_)
+    {
+        OFstream os(dir/(b.name() + ".dat"));
+        os.precision(12);
+        os  << "# Line contact force (N/m) and gap (m; searchDistance where"
+            << " none) of beam " << b.name() << " at time "
+            << runTime.timeName() << ", s the reference arc length of the"
+            << " cell centre" << nl << "# s fx fy fz f gap" << nl;
+        for (label i = 0; i < b.nCells(); ++i)
+        {
+            const label c = b.start() + i;
+            const vector f(force[c]/b.cellLength());
+            os  << (i + 0.5)*b.cellLength() << ' ' << f.x() << ' ' << f.y()
+                << ' ' << f.z() << ' ' << mag(f) << ' ' << gap[c] << nl;
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::contactOutput
+
+Description
+    The output that all kinds of contact share: per converged step the
+    active contacts of every kind in postProcessing/<startTime>/contacts.dat
+    and a summary line in contactSummary.dat; per written time the line
+    force of all line-type contacts (beam-beam line contact and surfaces)
+    on every cell in postProcessing/lineForce/<time>/<beam>.dat.
+
+SourceFiles
+    contactOutput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactOutput_H
+#define contactOutput_H
+
+#include "beamContactModel.H"
+#include "surfaceContact.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class contactOutput Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactOutput
+{
+    // Private Data
+
+        const beamCollection& beams_;
+
+        //- The kinds (either may be absent)
+        const beamContactModel* beamPairs_;
+        const surfaceContact* surfaces_;
+
+        //- searchDistance: the gap where there is no contact
+        scalar noGap_;
+
+        //- Output files (opened at the first writeStep)
+        autoPtr<OFstream> contactsFile_;
+        autoPtr<OFstream> summaryFile_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the kinds of contact (either may be null)
+        contactOutput
+        (
+            const beamCollection& beams,
+            const beamContactModel* beamPairs,
+            const surfaceContact* surfaces,
+            const scalar noGap
+        );
+
+
+    // Member Functions
+
+        //- Append the active contacts and the summary line of the step
+        void writeStep(const Time& runTime);
+
+        //- Write postProcessing/lineForce/<time>/<beam>.dat (cases with
+        //- line contact or surfaces)
+        void writeLineForces(const Time& runTime) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::contactTable
+
+Description
+    The rows of one converged step of contacts.dat, built in a buffer with
+    the numbers as the streams write them at 12 digits (one stream call
+    per step instead of one per number: the contacts of the 8 pi twist are
+    100 000 rows), and the step's line of contactSummary.dat: the active
+    contacts of every kind, their smallest gap and largest normal force,
+    and the multiplier updates.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactTable_H
+#define contactTable_H
+
+#include "OFstream.H"
+#include "charconvNumPut.H"
+
+#include <string>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class contactTable Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactTable
+{
+    // Private Data
+
+        std::string s_;
+
+
+public:
+
+    // Public Data (the summary of the step)
+
+        label nActive;
+        scalar minGap;
+        scalar maxForce;
+        label updates;
+
+
+    // Constructors
+
+        //- Construct with the smallest gap where there is no contact
+        explicit contactTable(const scalar noGap)
+        :
+            nActive(0),
+            minGap(noGap),
+            maxForce(0),
+            updates(0)
+        {}
+
+
+    // Member Functions
+
+        contactTable& operator<<(const double v)
+        {
+            char buf[64];
+            char* end = writeGeneral(buf, buf + sizeof(buf), v, 12);
+            s_.append(buf, end);
+            return *this;
+        }
+
+        contactTable& operator<<(const label v)
+        {
+            char buf[32];
+            char* end = writeInteger(buf, buf + sizeof(buf), v);
+            s_.append(buf, end);
+            return *this;
+        }
+
+        contactTable& operator<<(const std::string& text)
+        {
+            s_ += text;
+            return *this;
+        }
+
+        contactTable& operator<<(const char c)
+        {
+            s_ += c;
+            return *this;
+        }
+
+        //- Count an active contact of gap g and normal force f
+        void count(const scalar g, const scalar f)
+        {
+            ++nActive;
+            minGap = min(minGap, g);
+            maxForce = max(maxForce, f);
+        }
+
+        //- Write the rows so far to os and start again
+        void writeTo(OFstream& os)
+        {
+            os.stdStream().write(s_.data(), s_.size());
+            s_.clear();
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

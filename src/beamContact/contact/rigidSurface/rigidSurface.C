@@ -1,0 +1,76 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "rigidSurface.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::rigidSurface::rigidSurface
+(
+    const word& name,
+    const dictionary& dict,
+    const beamCollection& beams,
+    const Time& runTime
+)
+:
+    geometry_(contactSurface::New(name, dict, runTime)),
+    law_(),
+    beams_(beams.size(), true),
+    motion_()
+{
+    // The law checks every keyword of the entry: the surface's own, the
+    // geometry's and the law's
+    wordList keys({"type", "beams", "motion", "motionCoeffs"});
+    keys.append(geometry_->keywords());
+    law_ = beamContactLaw::New(dict, keys);
+
+    if (dict.found("beams"))
+    {
+        ITstream& is = dict.lookup("beams");
+        const token first(is);
+        if (!(first.isWord() && first.wordToken() == "all"))
+        {
+            if (!first.isPunctuation() || first.pToken() != token::BEGIN_LIST)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'beams' in dictionary " << dict.name()
+                    << " must be 'all' or a list of beams (beam1 beam2),"
+                    << " found " << first.info() << nl << exit(FatalIOError);
+            }
+            is.putBack(first);
+            const wordList listed(is);
+            const wordList names(beams.names());
+            beams_ = false;
+            for (const word& b : listed)
+            {
+                const label bi = names.find(b);
+                if (bi < 0)
+                {
+                    FatalIOErrorInFunction(dict)
+                        << "Entry 'beams' in dictionary " << dict.name()
+                        << " names beam '" << b << "', which does not"
+                        << " exist" << nl << "Valid beams are " << names
+                        << nl << exit(FatalIOError);
+                }
+                beams_[bi] = true;
+            }
+        }
+    }
+
+    if (dict.found("motion"))
+    {
+        motion_ = Function1<vector>::New("motion", dict);
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,377 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "surfaceContact.H"
+#include "dictionaryChecks.H"
+
+#include <vector>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::surfaceContact::surfaceContact
+(
+    const dictionary& contactDict,
+    const beamCollection& beams,
+    const Time& runTime,
+    const scalar searchDistance
+)
+:
+    beams_(beams),
+    surfaces_(),
+    searchDistance_(searchDistance),
+    pairs_(),
+    stored_(),
+    time_(runTime.value()),
+    updates_(0),
+    stepUpdates_(0),
+    forcesFile_()
+{
+    const dictionary& dict =
+        dictionaryChecks::subDict(contactDict, "surfaces");
+    for (const entry& e : dict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << e.keyword() << "' in dictionary "
+                << dict.name() << " must be a surface's sub-dictionary"
+                << " (" << e.keyword() << " { type plane; ... })" << nl
+                << "Valid surface types are "
+                << contactSurface::dictionaryConstructorTablePtr_->sortedToc()
+                << nl << exit(FatalIOError);
+        }
+        surfaces_.append
+        (
+            new rigidSurface(e.keyword(), e.dict(), beams, runTime)
+        );
+    }
+    if (surfaces_.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " lists no surface: give one"
+            << " (floor { type plane; point (0 0 0); normal (0 0 1); law"
+            << " linearPenalty; penalty 1e7; }) or remove 'surfaces'" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::surfaceContact::evaluate(pair& p, const scalar maxDistance) const
+{
+    const rigidSurface& S = surfaces_[p.surface];
+    const beam& b = beams_[p.beam];
+    const vector shift(S.translation(time_));
+    const point x(b.r0()[p.cell] + b.w()[p.cell] - shift);
+    p.valid = S.geometry().nearest(x, maxDistance, p.side, p.nearest);
+    if (p.valid)
+    {
+        p.gap = p.nearest.distance - b.section().radius();
+    }
+    p.F = Zero;
+}
+
+
+void Foam::surfaceContact::setForce(pair& p) const
+{
+    const beamContactLaw& L = surfaces_[p.surface].law();
+    p.F =
+        beams_[p.beam].cellLength()*L.force(p.gap, p.lambda)*p.nearest.n;
+}
+
+
+bool Foam::surfaceContact::search()
+{
+    // Tracked cells per surface (global cell numbering)
+    const std::size_t nCells = beams_.nCells();
+    std::vector<char> tracked(surfaces_.size()*nCells, 0);
+    for (const pair& p : pairs_)
+    {
+        tracked[p.surface*nCells + beams_[p.beam].start() + p.cell] = 1;
+    }
+
+    bool found = false;
+    forAll(surfaces_, si)
+    {
+        forAll(beams_, bi)
+        {
+            if (!surfaces_[si].touches(bi))
+            {
+                continue;
+            }
+            const beam& b = beams_[bi];
+            const scalar reach = b.section().radius() + searchDistance_;
+            for (label c = 0; c < b.nCells(); ++c)
+            {
+                if (tracked[si*nCells + b.start() + c])
+                {
+                    continue;
+                }
+                pair p(pair::make(si, bi, c, Zero, 0, false));
+                evaluate(p, reach);
+                if (p.valid && p.gap <= searchDistance_)
+                {
+                    pairs_.append(p);
+                    found = true;
+                }
+            }
+        }
+    }
+    return found;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::surfaceContact::nActive() const
+{
+    label n = 0;
+    for (const pair& p : pairs_)
+    {
+        n += (p.active && p.valid);
+    }
+    return n;
+}
+
+
+bool Foam::surfaceContact::touches(const label bi) const
+{
+    for (const rigidSurface& S : surfaces_)
+    {
+        if (S.touches(bi))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+void Foam::surfaceContact::evaluate(const scalar t)
+{
+    time_ = t;
+    for (pair& p : pairs_)
+    {
+        // A tracked pair follows its nearest point wherever it goes
+        evaluate(p, GREAT);
+        if (p.active && p.valid)
+        {
+            setForce(p);
+        }
+    }
+}
+
+
+void Foam::surfaceContact::addTo(beamSystem& system, const bool jac) const
+{
+    for (const pair& p : pairs_)
+    {
+        if (!p.active || !p.valid)
+        {
+            continue;
+        }
+        const label c = beams_[p.beam].start() + p.cell;
+        system.addResidual(c, p.F, Zero);
+        if (jac)
+        {
+            const beamContactLaw& L = surfaces_[p.surface].law();
+            const scalar LC = beams_[p.beam].cellLength();
+            const vector& n = p.nearest.n;
+            system(c, c).nw +=
+                LC
+               *(
+                    L.stiffness(p.gap, p.lambda)*(n*n)
+                  + L.force(p.gap, p.lambda)*p.nearest.H
+                );
+        }
+    }
+}
+
+
+bool Foam::surfaceContact::updateActiveSet(const bool release)
+{
+    search();
+
+    bool changed = false;
+    label kept = 0;
+    forAll(pairs_, i)
+    {
+        pair& p = pairs_[i];
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        if (p.valid)
+        {
+            const bool byLaw = L.active(p.gap, p.lambda);
+            if (!p.active && byLaw && !(release && p.switched))
+            {
+                p.active = true;
+                p.switched = release;
+                changed = true;
+            }
+            else if (release && p.active && !byLaw && !p.switched)
+            {
+                p.active = false;
+                p.switched = true;
+                p.lambda = 0;
+                changed = true;
+            }
+        }
+        if (p.active && p.valid)
+        {
+            setForce(p);
+        }
+
+        // Inactive pairs that have moved beyond the search are forgotten
+        if (p.active || (p.valid && p.gap <= searchDistance_))
+        {
+            if (kept != i)
+            {
+                pairs_[kept] = p;
+            }
+            ++kept;
+        }
+    }
+    pairs_.setSize(kept);
+    return changed;
+}
+
+
+void Foam::surfaceContact::updateMultipliersInside(const label iteration)
+{
+    if (iteration < 3)
+    {
+        return;
+    }
+    for (pair& p : pairs_)
+    {
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        if (p.active && p.valid && L.multipliers() && L.insideNewton())
+        {
+            p.lambda = L.updated(p.gap, p.lambda);
+            setForce(p);
+        }
+    }
+}
+
+
+bool Foam::surfaceContact::updateMultipliersNested()
+{
+    bool due = false;
+    bool inside = false;
+    scalar worst = 0;
+    label maxUpdates = 0;
+    for (const pair& p : pairs_)
+    {
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        if (p.active && p.valid && L.multipliers())
+        {
+            const bool open = mag(p.gap) > L.gapTolerance();
+            worst = open ? max(worst, mag(p.gap)) : worst;
+            (L.insideNewton() ? inside : due) |= open;
+            maxUpdates = max(maxUpdates, L.maxUpdates());
+        }
+    }
+    if (!due && !inside)
+    {
+        return false;
+    }
+    if (updates_ >= maxUpdates)
+    {
+        WarningInFunction
+            << "The augmented Lagrangian multipliers of the surface contacts"
+            << " used all maxUpdates (" << updates_ << ") of the step with a"
+            << " gap |g| = " << worst << " m still above gapTolerance: the"
+            << " step is accepted as a penalty solution; raise maxUpdates"
+            << " or take smaller steps" << endl;
+        return false;
+    }
+    ++updates_;
+    if (inside)
+    {
+        // Inside Newton: the updates go on in the next iterations
+        return true;
+    }
+    for (pair& p : pairs_)
+    {
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        if (p.active && p.valid && L.multipliers() && !L.insideNewton())
+        {
+            p.lambda = L.updated(p.gap, p.lambda);
+            setForce(p);
+        }
+    }
+    return true;
+}
+
+
+Foam::string Foam::surfaceContact::passThrough(const scalar t) const
+{
+    for (const pair& p : pairs_)
+    {
+        if (p.valid && p.nearest.distance < 0)
+        {
+            OStringStream os;
+            os  << "Contact pass-through at time " << t << ": cell "
+                << p.cell << " of beam " << beams_[p.beam].name()
+                << " has crossed surface " << surfaces_[p.surface].name()
+                << " (its centreline is " << -p.nearest.distance
+                << " m beyond it). Take smaller steps (deltaT, or"
+                << " adjustTimeStep) or a larger penalty";
+            return os.str();
+        }
+    }
+    return string();
+}
+
+
+void Foam::surfaceContact::storeState()
+{
+    for (pair& p : pairs_)
+    {
+        if (p.valid)
+        {
+            p.side = p.nearest.n;
+        }
+        p.switched = false;
+    }
+    stored_ = pairs_;
+    stepUpdates_ = updates_;
+    updates_ = 0;
+}
+
+
+void Foam::surfaceContact::restoreState()
+{
+    pairs_ = stored_;
+    updates_ = 0;
+}
+
+
+void Foam::surfaceContact::addCellValues
+(
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    for (const pair& p : pairs_)
+    {
+        if (p.active && p.valid)
+        {
+            const label c = beams_[p.beam].start() + p.cell;
+            force[c] += p.F;
+            gap[c] = min(gap[c], p.gap);
+        }
+    }
+}
+
+
+// ************************************************************************* //

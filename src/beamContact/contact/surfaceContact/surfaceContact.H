@@ -1,0 +1,249 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::surfaceContact
+
+Description
+    Contact of beams with rigid surfaces (the entries of contact { surfaces
+    { ... } }, each a rigidSurface): line contact along the beam, as the
+    slave cells of lineToLine contact with a rigid master.
+
+    Kernel, per cell C of a beam of radius R and cell length L_C, with its
+    centreline point x_C (the cell centre, a node of the Hermite
+    centreline) and the nearest point of the surface (contactSurface):
+        g = d(x_C) - R,   F = L_C f(g, lambda) n,
+        dF/dw_C = L_C [f'(g) n (x) n + f H],
+    d the signed distance, n = grad d, H = dn/dx; the force passes through
+    the centreline (no couple). Exact: the tangent is the derivative of
+    the residual, including the turning of n round a cylinder or a
+    triangulated edge.
+
+    Tracked pairs (surface, cell): the cells whose gap is within
+    searchDistance, found by a search over the cells of the beams listed
+    for each surface. Active set as for beam-beam contact: the search and
+    switching on after the predictor iteration, the check at convergence
+    that also releases the contacts that the law no longer holds (each
+    pair switched at most once in a step, so the set cannot cycle).
+    Augmented Lagrangian: Uzawa updates lambda <- max(0, lambda - p_n g)
+    of the active pairs, nested around converged Newton solves (or inside
+    Newton with update insideNewton) until |g| <= gapTolerance or
+    maxUpdates.
+
+    Pass-through: a converged step with a tracked cell centre on the far
+    side of its surface (d < 0) fails. The side of a pair is the normal of
+    its last converged step, so a triangulated surface keeps the side of a
+    beam pushed into it.
+
+Usage
+    Entries of contact { surfaces { <name> { ... } } }: rigidSurface.H
+    and the geometries (plane, cylinder, triSurface). Output: rows of type
+    surface in contacts.dat (beamB the surface, cellB its triangle or -1,
+    xiA = xiB = 0, force = line force x cell length, (fx fy fz) the force
+    on the beam), the forces in contactForce and contactGap and in
+    postProcessing/lineForce/<time>/<beam>.dat, the resultant force and
+    moment (about the origin) on each surface per converged step in
+    postProcessing/<startTime>/surfaceForces.dat, the surfaces as legacy
+    VTK at every written time in postProcessing/surfaces/<time>/<name>.vtk
+    and the tracked pairs in <time>/uniform/surfaceContactState.
+
+SourceFiles
+    surfaceContact.C
+    surfaceContactIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceContact_H
+#define surfaceContact_H
+
+#include "rigidSurface.H"
+#include "beamSystem.H"
+#include "OFstream.H"
+#include "PtrList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class contactTable;
+
+/*---------------------------------------------------------------------------*\
+                       Class surfaceContact Declaration
+\*---------------------------------------------------------------------------*/
+
+class surfaceContact
+{
+public:
+
+    //- A tracked contact of a cell with a surface
+    struct pair
+    {
+        label surface, beam, cell;
+
+        //- Normal of the last converged step (the side of the cell)
+        vector side;
+
+        //- Multiplier (augmented Lagrangian)
+        scalar lambda;
+
+        bool active;
+
+        //- Was the nearest point found in the last evaluation?
+        bool valid;
+
+        //- Switched on or off by a check of this step?
+        bool switched;
+
+        //- The last evaluation: nearest point (in the surface's frame
+        //- of rest), gap, force on the cell
+        contactSurface::nearestPoint nearest;
+        scalar gap;
+        vector F;
+
+        //- A pair not yet evaluated
+        static pair make
+        (
+            const label surface,
+            const label beam,
+            const label cell,
+            const vector& side,
+            const scalar lambda,
+            const bool active
+        )
+        {
+            return
+            {
+                surface, beam, cell, side, lambda, active, false, false,
+                {point::zero, 0, vector::zero, tensor::zero, -1}, 0,
+                vector::zero
+            };
+        }
+    };
+
+
+private:
+
+    // Private Data
+
+        const beamCollection& beams_;
+
+        //- The surfaces
+        PtrList<rigidSurface> surfaces_;
+
+        //- Margin of the search beyond the radius, m
+        scalar searchDistance_;
+
+        //- Tracked pairs and those of the last converged step
+        DynamicList<pair> pairs_;
+        DynamicList<pair> stored_;
+
+        //- Time of the last evaluation
+        scalar time_;
+
+        //- Multiplier updates in the current step and the last converged
+        label updates_;
+        label stepUpdates_;
+
+        //- Output file of the surface resultants
+        autoPtr<OFstream> forcesFile_;
+
+
+    // Private Member Functions
+
+        //- Evaluate pair p at time t (nearest point from its side)
+        void evaluate(pair& p, const scalar maxDistance) const;
+
+        //- Add the untracked cells within searchDistance of a surface
+        //- (inactive); true if any
+        bool search();
+
+        //- Set the force of an active pair from its law
+        void setForce(pair& p) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the contact dictionary (its surfaces entry)
+        surfaceContact
+        (
+            const dictionary& contactDict,
+            const beamCollection& beams,
+            const Time& runTime,
+            const scalar searchDistance
+        );
+
+
+    // Member Functions
+
+        //- Number of active contacts
+        label nActive() const;
+
+        //- May beam bi be held by a surface?
+        bool touches(const label bi) const;
+
+        //- Nearest points, gaps and forces of the state at time t
+        void evaluate(const scalar t);
+
+        //- Add the forces of the active pairs
+        void addTo(beamSystem& system, const bool jac) const;
+
+        //- Search and switch on the pairs the law makes active; with
+        //- release, also switch off those it makes inactive. True if the
+        //- active set changed
+        bool updateActiveSet(const bool release);
+
+        //- Augmented Lagrangian inside Newton (iteration >= 3)
+        void updateMultipliersInside(const label iteration);
+
+        //- After a converged Newton solve: the nested (Uzawa) update of
+        //- the multipliers if a gap is above gapTolerance; true if made
+        bool updateMultipliersNested();
+
+        //- Empty, or the message of a pass-through
+        string passThrough(const scalar t) const;
+
+        //- Store the state as the last converged one
+        void storeState();
+
+        //- Go back to the last converged state
+        void restoreState();
+
+        //- Add the forces and the smallest gaps of the active pairs per
+        //- cell (global numbering)
+        void addCellValues(vectorField& force, scalarField& gap) const;
+
+        //- The rows of the active pairs in contacts.dat, and their part of
+        //- the summary
+        void writeRows(const Time& runTime, contactTable& table) const;
+
+        //- Append the resultants on the surfaces to surfaceForces.dat
+        void writeStep(const Time& runTime);
+
+        //- Write the tracked pairs (uniform/surfaceContactState) and the
+        //- surfaces (postProcessing/surfaces/<time>/<name>.vtk)
+        void write(const Time& runTime) const;
+
+        //- Read the tracked pairs of a restart, if written; true if read
+        bool readState(const Time& runTime);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "surfaceContact.H"
+#include "contactTable.H"
+#include "postProcessingFile.H"
+#include "uniformState.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::surfaceContact::writeRows
+(
+    const Time& runTime,
+    contactTable& rows
+) const
+{
+    const std::string kind(" surface ");
+    for (const pair& p : pairs_)
+    {
+        if (!p.active || !p.valid)
+        {
+            continue;
+        }
+        const scalar f =
+            beams_[p.beam].cellLength()
+           *surfaces_[p.surface].law().force(p.gap, p.lambda);
+        rows<< runTime.value() << kind
+            << beams_[p.beam].name() << ' ' << p.cell << ' ' << 0.0 << ' '
+            << surfaces_[p.surface].name() << ' ' << p.nearest.index << ' '
+            << 0.0 << ' ' << p.gap << ' ' << f << ' '
+            << p.F.x() << ' ' << p.F.y() << ' ' << p.F.z() << '\n';
+        rows.count(p.gap, f);
+    }
+    rows.updates += stepUpdates_;
+}
+
+
+void Foam::surfaceContact::writeStep(const Time& runTime)
+{
+    if (!forcesFile_.valid())
+    {
+        forcesFile_ = postProcessingFile
+        (
+            runTime,
+            "surfaceForces.dat",
+            "# Per converged step: resultant force (N) and moment about the"
+            " origin (N m) of the contacts on each surface\n"
+            "# time surface fx fy fz mx my mz"
+        );
+    }
+    List<vector> force(surfaces_.size(), Zero);
+    List<vector> moment(surfaces_.size(), Zero);
+    for (const pair& p : pairs_)
+    {
+        if (p.active && p.valid)
+        {
+            // The reaction -F at the nearest point of the surface (on the
+            // line of action of F)
+            const point x
+            (
+                p.nearest.p + surfaces_[p.surface].translation(time_)
+            );
+            force[p.surface] -= p.F;
+            moment[p.surface] -= x ^ p.F;
+        }
+    }
+    OFstream& os = forcesFile_();
+    os.precision(12);
+    forAll(surfaces_, si)
+    {
+        const vector& F = force[si];
+        const vector& M = moment[si];
+        os  << runTime.value() << ' ' << surfaces_[si].name() << ' '
+            << F.x() << ' ' << F.y() << ' ' << F.z() << ' '
+            << M.x() << ' ' << M.y() << ' ' << M.z() << nl;
+    }
+    os.flush();
+}
+
+
+void Foam::surfaceContact::write(const Time& runTime) const
+{
+    const label n = pairs_.size();
+    wordList surface(n), beamName(n);
+    labelList cell(n);
+    List<vector> side(n);
+    scalarList lambda(n);
+    boolList active(n);
+    forAll(pairs_, i)
+    {
+        const pair& p = pairs_[i];
+        surface[i] = surfaces_[p.surface].name();
+        beamName[i] = beams_[p.beam].name();
+        cell[i] = p.cell;
+        side[i] = p.side;
+        lambda[i] = p.lambda;
+        active[i] = p.active;
+    }
+    uniformState::write
+    (
+        uniformState::io(runTime, "surfaceContactState", false),
+        [&](Ostream& os)
+        {
+            os.writeEntry("surface", surface);
+            os.writeEntry("beam", beamName);
+            os.writeEntry("cell", cell);
+            os.writeEntry("side", side);
+            os.writeEntry("lambda", lambda);
+            os.writeEntry("active", active);
+        }
+    );
+
+    // The surfaces where they are, within the beams' box grown by a tenth
+    // of its size
+    boundBox bb;
+    for (const beam& b : beams_)
+    {
+        bb.add(b.r0() + b.w());
+    }
+    bb.inflate(0.1);
+    const fileName dir
+    (
+        runTime.globalPath()/"postProcessing"/"surfaces"/runTime.timeName()
+    );
+    mkDir(dir);
+    for (const rigidSurface& S : surfaces_)
+    {
+        // (the box in the surface's frame of rest)
+        const vector shift(S.translation(runTime.value()));
+        OFstream os(dir/(S.name() + ".vtk"));
+        S.geometry().writeVTK
+        (
+            os,
+            shift,
+            boundBox(bb.min() - shift, bb.max() - shift)
+        );
+    }
+}
+
+
+bool Foam::surfaceContact::readState(const Time& runTime)
+{
+    IOobject io(uniformState::io(runTime, "surfaceContactState", true));
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return false;
+    }
+    const IOdictionary state(io);
+    const wordList surface(state.get<wordList>("surface"));
+    const wordList beam(state.get<wordList>("beam"));
+    const labelList cell(state.get<labelList>("cell"));
+    const List<vector> side(state.get<List<vector>>("side"));
+    const scalarList lambda(state.get<scalarList>("lambda"));
+    const boolList active(state.get<boolList>("active"));
+
+    wordList surfaceNames(surfaces_.size());
+    forAll(surfaces_, si)
+    {
+        surfaceNames[si] = surfaces_[si].name();
+    }
+    const wordList beamNames(beams_.names());
+    pairs_.clear();
+    forAll(surface, i)
+    {
+        const label si = surfaceNames.find(surface[i]);
+        const label bi = beamNames.find(beam[i]);
+        if (si < 0 || bi < 0 || !surfaces_[si].touches(bi))
+        {
+            // A surface or a beam no longer in contact { surfaces }
+            continue;
+        }
+        if (cell[i] < 0 || cell[i] >= beams_[bi].nCells())
+        {
+            FatalIOErrorInFunction(state)
+                << "Surface contact state " << state.objectPath()
+                << " names cell " << cell[i] << " of beam " << beam[i]
+                << ", which has " << beams_[bi].nCells() << " cells" << nl
+                << exit(FatalIOError);
+        }
+        pairs_.append
+        (
+            pair::make(si, bi, cell[i], side[i], lambda[i], active[i])
+        );
+    }
+    evaluate(runTime.value());
+    stored_ = pairs_;
+    return true;
+}
+
+
+// ************************************************************************* //
