@@ -111,6 +111,30 @@ PYEOF
 surfaceCase surfacePlane "floor { type plane; point (0 -0.04 0); normal (0.1 1 0.2);"
 surfaceCase surfaceCylinder "drum { type cylinder; point (0.5 -0.33 0); axis (0 0.3 1); radius 0.3;"
 surfaceCase surfacePipe "pipe { type cylinder; point (0.5 0.25 0.1); axis (0.2 0 1); radius 0.29; side inside;"
+# A triangulated roof ridge along z under the middle of the beam (slopes
+# 0.3, 2 x 8 triangles): the middle cell centre is nearest to the ridge
+# edge (H = (I - n n - t t)/d), its neighbours to the faces
+surfaceCase surfaceRidge "ridge { type triSurface; file \"ridge.stl\";"
+python3 - "$run/tangent_surfaceRidge/constant/triSurface" <<'PYEOF' || exit 1
+import os, sys
+os.makedirs(sys.argv[1])
+h, s, zs = -0.045, 0.3, [-1 + 0.5*i for i in range(5)]
+def y(x): return h - s*abs(x - 0.5)
+tris = []
+for xa, xb in ((0.0, 0.5), (0.5, 1.0)):
+    for za, zb in zip(zs, zs[1:]):
+        a, b = (xa, y(xa), za), (xb, y(xb), za)
+        c, d = (xb, y(xb), zb), (xa, y(xa), zb)
+        tris += [(a, d, c), (a, c, b)]     # normals up (+y)
+with open(os.path.join(sys.argv[1], "ridge.stl"), "w") as f:
+    f.write("solid ridge\n")
+    for t in tris:
+        f.write(" facet normal 0 0 0\n  outer loop\n")
+        for p in t:
+            f.write("   vertex %.17g %.17g %.17g\n" % p)
+        f.write("  endloop\n endfacet\n")
+    f.write("endsolid ridge\n")
+PYEOF
 
 # supportsCase <name> <start W> <start Theta> <end W> <end Theta>
 supportsCase()
@@ -141,7 +165,7 @@ supportsCase supportsTwistEnd \
     "type fixedDisplacement; displacement constant (0 0 0);" \
     "type fixedTwist;"
 
-for c in arcCantilever rollUp followerLoad supportsTwistStart supportsTwistEnd contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass surfacePlane surfaceCylinder surfacePipe
+for c in arcCantilever rollUp followerLoad supportsTwistStart supportsTwistEnd contactCrossing contactFreeEnd contactClampedEnd contactBeamEnd lineContact_twoHalfPass lineContact_singlePass surfacePlane surfaceCylinder surfacePipe surfaceRidge
 do
     dir=$run/tangent_$c
     if [ ! -d "$dir" ]
