@@ -74,7 +74,10 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
     }
     if (!solver_.valid())
     {
-        solver_ = beamLinearSolver::New(dictionary());
+        // A solver of the kind the user chose for the Newton system
+        dictionary dict;
+        dict.add("linearSolver", solver.type());
+        solver_ = beamLinearSolver::New(dict);
         system_.reset(new beamSystem(system));
     }
     else
@@ -82,12 +85,7 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
         system_() = system;
     }
     stencil.addProducts(raise, system_());
-    List<vector> dw, dpsi;
-    if (!solver_->solve(system_(), dw, dpsi))
-    {
-        return nullptr;
-    }
-    return solver_.get();
+    return solver_->factorise(system_()) ? solver_.get() : nullptr;
 }
 
 

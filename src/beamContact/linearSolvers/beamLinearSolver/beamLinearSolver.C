@@ -48,4 +48,20 @@ bool Foam::beamLinearSolver::finite
 }
 
 
+bool Foam::beamLinearSolver::solve
+(
+    beamSystem& system,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    if (!factorise(system))
+    {
+        return false;
+    }
+    solveAgain(system.Rn(), system.Rm(), dw, dpsi);
+    return finite(dw, dpsi);
+}
+
+
 // ************************************************************************* //

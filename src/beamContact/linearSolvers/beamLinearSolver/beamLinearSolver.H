@@ -89,17 +89,20 @@ public:
 
     // Member Functions
 
-        //- Solve J dx = -R for the corrections of all cells;
-        //- false if the matrix is singular
-        virtual bool solve
+        //- Factorise J of the system; false if it is singular
+        virtual bool factorise(beamSystem& system) = 0;
+
+        //- Factorise J and solve J dx = -R for the corrections of all
+        //- cells; false if the matrix is singular or dx not finite
+        bool solve
         (
             beamSystem& system,
             List<vector>& dw,
             List<vector>& dpsi
-        ) = 0;
+        );
 
         //- Solve J dx = -R for another R (Rn, Rm per cell) with the matrix
-        //- of the last successful solve(), without factorising again
+        //- of the last successful factorise(), without factorising again
         virtual void solveAgain
         (
             const UList<vector>& Rn,

@@ -30,7 +30,10 @@ namespace beamLinearSolvers
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::beamLinearSolvers::blockLU::factorise(const beamSystem& system)
+bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
+(
+    const beamSystem& system
+)
 {
     const label n = diag_.size();
     const UList<beamSystem::block>& blocks = system.blocks();
@@ -163,16 +166,11 @@ Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::beamLinearSolvers::blockLU::solve
-(
-    beamSystem& system,
-    List<vector>& dw,
-    List<vector>& dpsi
-)
+bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
 {
     prepare(system);
     fellBack_ = false;
-    if (!factorise(system))
+    if (!factoriseBlocks(system))
     {
         if (!fallback_.valid())
         {
@@ -186,11 +184,9 @@ bool Foam::beamLinearSolvers::blockLU::solve
             fallback_ = beamLinearSolver::New(dict);
         }
         fellBack_ = true;
-        return fallback_->solve(system, dw, dpsi);
+        return fallback_->factorise(system);
     }
-
-    solveAgain(system.Rn(), system.Rm(), dw, dpsi);
-    return finite(dw, dpsi);
+    return true;
 }
 
 

@@ -146,7 +146,7 @@ class blockLU
         //- x86-64-v3 (AVX2, FMA; taken where the processor has them), as is
         //- substitute()
         __attribute__((target_clones("arch=x86-64-v3", "default")))
-        bool factorise(const beamSystem& system);
+        bool factoriseBlocks(const beamSystem& system);
 
         //- Forward and back substitution of x_ with the factors
         __attribute__((target_clones("arch=x86-64-v3", "default")))
@@ -171,12 +171,7 @@ public:
 
     // Member Functions
 
-        virtual bool solve
-        (
-            beamSystem& system,
-            List<vector>& dw,
-            List<vector>& dpsi
-        );
+        virtual bool factorise(beamSystem& system);
 
         virtual void solveAgain
         (

@@ -56,12 +56,7 @@ Foam::beamLinearSolvers::sparseLU::~sparseLU()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::beamLinearSolvers::sparseLU::solve
-(
-    beamSystem& system,
-    List<vector>& dw,
-    List<vector>& dpsi
-)
+bool Foam::beamLinearSolvers::sparseLU::factorise(beamSystem& system)
 {
     const label n = 6*system.nCells();
     eigenData& d = *data_;
@@ -115,13 +110,7 @@ bool Foam::beamLinearSolvers::sparseLU::solve
     }
     d.lu.factorize(d.A);
 
-    if (d.lu.info() != Eigen::Success)
-    {
-        return false;
-    }
-
-    solveAgain(system.Rn(), system.Rm(), dw, dpsi);
-    return finite(dw, dpsi);
+    return d.lu.info() == Eigen::Success;
 }
 
 

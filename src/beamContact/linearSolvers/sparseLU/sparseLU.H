@@ -66,12 +66,7 @@ public:
 
     // Member Functions
 
-        virtual bool solve
-        (
-            beamSystem& system,
-            List<vector>& dw,
-            List<vector>& dpsi
-        );
+        virtual bool factorise(beamSystem& system);
 
         virtual void solveAgain
         (
