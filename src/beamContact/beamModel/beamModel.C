@@ -381,7 +381,9 @@ Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
 
 Foam::scalar Foam::beamModel::contactSearchTime() const
 {
-    return contact_.valid() ? contact_->searchTime() : 0;
+    return
+        (contact_.valid() ? contact_->searchTime() : 0)
+      + (surfaces_.valid() ? surfaces_->searchTime() : 0);
 }
 
 

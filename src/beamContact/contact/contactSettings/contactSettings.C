@@ -200,9 +200,10 @@ Foam::contactSettings::contactSettings
     if (!beamPairs_ && !dict.found("surfaces"))
     {
         FatalIOErrorInFunction(dict)
-            << "Dictionary " << dict.name() << " has 'pairs none' and no"
-            << " 'surfaces': nothing can touch. Give beam pairs ('pairs"
-            << " all;' or a list) or surfaces, or remove 'contact'" << nl
+            << "Entry 'pairs' is none in dictionary " << dict.name()
+            << " and there are no 'surfaces': nothing can touch. Give beam"
+            << " pairs ('pairs all;' or a list) or surfaces, or remove"
+            << " 'contact'" << nl
             << exit(FatalIOError);
     }
 

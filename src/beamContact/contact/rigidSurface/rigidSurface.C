@@ -12,6 +12,14 @@ License
 
 #include "rigidSurface.H"
 
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::wordList Foam::rigidSurface::geometryKeywords()
+{
+    return {"point", "normal", "axis", "radius", "side", "file"};
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::rigidSurface::rigidSurface
@@ -22,16 +30,32 @@ Foam::rigidSurface::rigidSurface
     const Time& runTime
 )
 :
-    geometry_(contactSurface::New(name, dict, runTime)),
+    geometry_(),
     law_(),
     beams_(beams.size(), true),
     motion_()
 {
-    // The law checks every keyword of the entry: the surface's own, the
-    // geometry's and the law's
+    // The law checks every keyword of the entry (the surface's own, those
+    // of the geometries and the law's) before the geometry reads its own,
+    // so that a misspelt one is named as such
     wordList keys({"type", "beams", "motion", "motionCoeffs"});
-    keys.append(geometry_->keywords());
+    keys.append(geometryKeywords());
     law_ = beamContactLaw::New(dict, keys);
+    geometry_ = contactSurface::New(name, dict, runTime);
+
+    // ... and no keyword of another geometry
+    const wordList own(geometry_->keywords());
+    for (const word& key : geometryKeywords())
+    {
+        if (dict.found(key) && !own.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << key << "' in dictionary " << dict.name()
+                << " is not an entry of a surface of type "
+                << dict.get<word>("type") << nl << "Its entries are " << own
+                << nl << exit(FatalIOError);
+        }
+    }
 
     if (dict.found("beams"))
     {

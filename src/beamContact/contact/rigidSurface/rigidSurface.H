@@ -85,6 +85,12 @@ class rigidSurface
 
 public:
 
+    // Static Member Functions
+
+        //- The entries of all the geometries (plane, cylinder, triSurface)
+        static wordList geometryKeywords();
+
+
     // Constructors
 
         //- Construct from the surface's dictionary

@@ -33,7 +33,9 @@ Foam::surfaceContact::surfaceContact
     time_(runTime.value()),
     updates_(0),
     stepUpdates_(0),
-    forcesFile_()
+    forcesFile_(),
+    timer_(),
+    searchTime_(0)
 {
     const dictionary& dict =
         dictionaryChecks::subDict(contactDict, "surfaces");
@@ -92,6 +94,8 @@ void Foam::surfaceContact::setForce(pair& p) const
 
 bool Foam::surfaceContact::search()
 {
+    timer_.timeIncrement();
+
     // Tracked cells per surface (global cell numbering)
     const std::size_t nCells = beams_.nCells();
     std::vector<char> tracked(surfaces_.size()*nCells, 0);
@@ -127,6 +131,7 @@ bool Foam::surfaceContact::search()
             }
         }
     }
+    searchTime_ += timer_.timeIncrement();
     return found;
 }
 

@@ -67,6 +67,7 @@ SourceFiles
 #include "beamSystem.H"
 #include "OFstream.H"
 #include "PtrList.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -155,6 +156,10 @@ private:
         //- Output file of the surface resultants
         autoPtr<OFstream> forcesFile_;
 
+        //- Wall-clock seconds spent in search()
+        clockTime timer_;
+        scalar searchTime_;
+
 
     // Private Member Functions
 
@@ -187,6 +192,12 @@ public:
 
         //- Number of active contacts
         label nActive() const;
+
+        //- Wall-clock seconds of the search so far
+        scalar searchTime() const
+        {
+            return searchTime_;
+        }
 
         //- May beam bi be held by a surface?
         bool touches(const label bi) const;
