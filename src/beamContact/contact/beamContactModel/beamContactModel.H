@@ -253,8 +253,19 @@ private:
         ) const;
 
         //- Are p and q the same contact (same beams, points within 1e-6
-        //- of a cell length)?
+        //- of a cell length; a point contact of a beam with itself also
+        //- with s and u swapped)?
         bool sameContact(const contactPair& p, const contactPair& q) const;
+
+        //- Are s and u of beams bA and bB too close along one beam for a
+        //- self-contact (within selfExclusion radii)?
+        bool excluded
+        (
+            const label bA,
+            const label bB,
+            const scalar s,
+            const scalar u
+        ) const;
 
         //- New pairs of the broad and narrow phase (none at the slave
         //- cells of trackedLine_)

@@ -110,7 +110,14 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
             {
                 const contactPair& o = kept[q];
                 const scalar sA = (o.beamA == p.beamA) ? o.s : o.u;
-                if (mag(sA - p.s) < 2*curves_[p.beamA].cellLength())
+                const scalar h = curves_[p.beamA].cellLength();
+                if (mag(sA - p.s) < 2*h)
+                {
+                    return true;
+                }
+
+                // Self-contact: the slave cell may be at either point
+                if (o.beamA == o.beamB && mag(o.u - p.s) < 2*h)
                 {
                     return true;
                 }

@@ -48,6 +48,13 @@ void Foam::beamContactModel::evaluatePair(const label i)
       ? (k.sinAngle() <= settings_.sinLineKeep())
       : (k.sinAngle() >= settings_.sinPointKeep());
 
+    // Self-contact: points slid within the exclusion length are
+    // neighbours, no longer a contact (the pair is dropped)
+    if (excluded(p.beamA, p.beamB, s, u))
+    {
+        p.valid = false;
+    }
+
     // The forces follow in addPair, for the active pairs only (every
     // evaluation is followed by addTo, which the output reads them from)
 }

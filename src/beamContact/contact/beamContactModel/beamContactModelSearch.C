@@ -22,10 +22,35 @@ bool Foam::beamContactModel::sameContact
     const contactPair& q
 ) const
 {
-    return
+    if
+    (
         p.line == q.line && p.beamA == q.beamA && p.beamB == q.beamB
      && mag(p.s - q.s) < 1e-6*curves_[p.beamA].cellLength()
-     && mag(p.u - q.u) < 1e-6*curves_[p.beamB].cellLength();
+     && mag(p.u - q.u) < 1e-6*curves_[p.beamB].cellLength()
+    )
+    {
+        return true;
+    }
+
+    // A point contact of a beam with itself: (s, u) and (u, s) are one
+    return
+        !p.line && !q.line && p.beamA == p.beamB && q.beamA == p.beamA
+     && q.beamB == p.beamA
+     && mag(p.s - q.u) < 1e-6*curves_[p.beamA].cellLength()
+     && mag(p.u - q.s) < 1e-6*curves_[p.beamA].cellLength();
+}
+
+
+bool Foam::beamContactModel::excluded
+(
+    const label bA,
+    const label bB,
+    const scalar s,
+    const scalar u
+) const
+{
+    const scalar R = beams_[bA].section().radius();
+    return bA == bB && !(mag(s - u) > settings_.selfExclusion()*R);
 }
 
 
@@ -73,7 +98,7 @@ void Foam::beamContactModel::searchPoint
     if
     (
         !pointContact::closestPoints(A, B, s, u, endA, endB)
-     || endA || endB
+     || endA || endB || excluded(bA, bB, s, u)
     )
     {
         return;
@@ -122,7 +147,11 @@ void Foam::beamContactModel::searchLine
         scalar s = (c + 0.5)*A.cellLength();
         scalar u = B.segmentMidpoint(kB);
         bool endA, endB;
-        if (!pointContact::closestPoints(A, B, s, u, endA, endB, true))
+        if
+        (
+            !pointContact::closestPoints(A, B, s, u, endA, endB, true)
+         || excluded(bA, bB, s, u)
+        )
         {
             continue;
         }
@@ -152,14 +181,17 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
 {
     timer_.timeIncrement();
     // Broad phase: boxes of all segments of beams that may touch another
+    // (group: the beam) or themselves (group: the segment, above the
+    // beams' numbers)
     DynamicList<boundBox> boxes;
     DynamicList<label> group, beamOf, segmentOf;
     forAll(beams_, bi)
     {
-        if (!settings_.paired(bi))
+        if (!settings_.searched(bi))
         {
             continue;
         }
+        const bool self = settings_.self(bi);
         const scalar grow =
             beams_[bi].section().radius() + 0.5*settings_.searchDistance();
         const hermiteCentreline& c = curves_[bi];
@@ -168,8 +200,8 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
             boundBox bb(c.segmentBox(k));
             bb.min() -= vector::uniform(grow);
             bb.max() += vector::uniform(grow);
+            group.append(self ? beams_.size() + boxes.size() : bi);
             boxes.append(bb);
-            group.append(bi);
             beamOf.append(bi);
             segmentOf.append(k);
         }
@@ -189,6 +221,26 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
         {
             std::swap(i, j);
         }
+        const bool self = (beamOf[i] == beamOf[j]);
+        if (self)
+        {
+            // Segments i < j of one beam: none of their points farther
+            // apart along it than the exclusion? (The midpoints are at
+            // most a cell length closer than the farthest points)
+            const hermiteCentreline& c = curves_[beamOf[i]];
+            if
+            (
+                excluded
+                (
+                    beamOf[i], beamOf[j],
+                    c.segmentMidpoint(segmentOf[i]) - c.cellLength(),
+                    c.segmentMidpoint(segmentOf[j])
+                )
+            )
+            {
+                continue;
+            }
+        }
         if (settings_.point())
         {
             searchPoint
@@ -199,11 +251,16 @@ void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
         if (settings_.line())
         {
             // The slave cells of the segment (its end nodes) on the master
+            // (self-contact, single pass: the part of lower arc length is
+            // slave)
             for (label pass = 0; pass < 2; ++pass)
             {
                 const label a = pass ? j : i, b = pass ? i : j;
-                if (settings_.twoHalfPass()
-                 || settings_.slave(beamOf[a], beamOf[b]))
+                if
+                (
+                    settings_.twoHalfPass()
+                 || (self ? pass == 0 : settings_.slave(beamOf[a], beamOf[b]))
+                )
                 {
                     searchLine
                     (

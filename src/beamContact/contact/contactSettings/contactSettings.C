@@ -14,10 +14,11 @@ License
 #include "dictionaryChecks.H"
 #include "unitConversion.H"
 #include "Pair.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::contactSettings::readPairs
+bool Foam::contactSettings::readPairs
 (
     const dictionary& dict,
     const beamCollection& beams
@@ -38,6 +39,10 @@ void Foam::contactSettings::readPairs
 
     ITstream& is = dict.lookup("pairs");
     const token first(is);
+    if (first.isWord() && first.wordToken() == "none")
+    {
+        return true;
+    }
     if (first.isWord() && first.wordToken() == "all")
     {
         for (label i = 0; i < n; ++i)
@@ -48,13 +53,14 @@ void Foam::contactSettings::readPairs
                 slave_[i*n + j] = (i < j);
             }
         }
-        return;
+        return false;
     }
     if (!first.isPunctuation() || first.pToken() != token::BEGIN_LIST)
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'pairs' in dictionary " << dict.name() << " must be"
-            << " 'all' or a list of beam pairs ((beam1 beam2) ...), found "
+            << " 'all', 'none' or a list of beam pairs ((beam1 beam2) ...),"
+            << " found "
             << first.info() << nl << exit(FatalIOError);
     }
     is.putBack(first);
@@ -81,13 +87,90 @@ void Foam::contactSettings::readPairs
             FatalIOErrorInFunction(dict)
                 << "Entry 'pairs' in dictionary " << dict.name()
                 << " pairs beam '" << p[0] << "' with itself: a pair is two"
-                << " different beams (self-contact is not supported)" << nl
-                << exit(FatalIOError);
+                << " different beams; contact of a beam with itself is"
+                << " given by 'self (" << p[0] << ");' (or 'self all;')"
+                << nl << exit(FatalIOError);
         }
         allowed_[ij[0]*n + ij[1]] = true;
         allowed_[ij[1]*n + ij[0]] = true;
         slave_[ij[0]*n + ij[1]] = true;
         slave_[ij[1]*n + ij[0]] = false;
+    }
+    return false;
+}
+
+
+void Foam::contactSettings::readSelf
+(
+    const dictionary& dict,
+    const beamCollection& beams,
+    const bool noPairs
+)
+{
+    const label n = nBeams_;
+    if (dict.found("self"))
+    {
+        ITstream& is = dict.lookup("self");
+        const token first(is);
+        const wordList names(beams.names());
+        wordList self;
+        if (first.isWord() && first.wordToken() == "all")
+        {
+            self = names;
+        }
+        else if (first.isPunctuation() && first.pToken() == token::BEGIN_LIST)
+        {
+            is.putBack(first);
+            is >> self;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'self' in dictionary " << dict.name() << " must be"
+                << " 'all' or a list of beams (beam1 beam3), found "
+                << first.info() << nl << exit(FatalIOError);
+        }
+        for (const word& w : self)
+        {
+            const label i = names.find(w);
+            if (i < 0)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'self' in dictionary " << dict.name()
+                    << " names beam '" << w << "', which does not exist"
+                    << nl << "Valid beams are " << names << nl
+                    << exit(FatalIOError);
+            }
+            allowed_[i*n + i] = true;
+        }
+    }
+
+    bool any = false;
+    for (label i = 0; i < n; ++i)
+    {
+        any = any || allowed_[i*n + i];
+    }
+    if (noPairs && !any)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << " lets no beams touch:"
+            << " 'pairs none;' needs 'self (beam1 ...);' or 'self all;'"
+            << nl << exit(FatalIOError);
+    }
+
+    // Two points closer along the beam than pi R can be less than 2 R
+    // apart in space (a beam bent to the radius of its own section) and
+    // are no contact
+    selfExclusion_ =
+        dictionaryChecks::getPositiveOrDefault(dict, "selfExclusion", 4.0);
+    if (!(selfExclusion_ > constant::mathematical::pi))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'selfExclusion' " << selfExclusion_ << " in dictionary "
+            << dict.name() << " must be above pi (in beam radii): two"
+            << " points of a beam bent to its own radius that are closer"
+            << " along it than pi R would count as a contact" << nl
+            << exit(FatalIOError);
     }
 }
 
@@ -166,6 +249,7 @@ Foam::contactSettings::contactSettings
     nBeams_(beams.size()),
     allowed_(),
     slave_(),
+    selfExclusion_(4),
     searchDistance_(0),
     everyIteration_(false),
     pointLaw_(),
@@ -179,9 +263,12 @@ Foam::contactSettings::contactSettings
     dictionaryChecks::checkKeywords
     (
         dict,
-        {"pairs", "searchDistance", "search", "pointToPoint", "lineToLine"}
+        {
+            "pairs", "self", "selfExclusion", "searchDistance", "search",
+            "pointToPoint", "lineToLine"
+        }
     );
-    readPairs(dict, beams);
+    readSelf(dict, beams, readPairs(dict, beams));
 
     scalar Rmax = 0;
     for (const beam& b : beams)
@@ -207,7 +294,7 @@ bool Foam::contactSettings::paired(const label a) const
 {
     for (label b = 0; b < nBeams_; ++b)
     {
-        if (allowed(a, b))
+        if (b != a && allowed(a, b))
         {
             return true;
         }

@@ -21,12 +21,30 @@ Description
     hysteresis band); a new one in the band is a point contact from the
     band's middle angle up, else a line contact.
 
+    Self-contact (the beams in \c self): two parts of one beam touch with
+    the same kinds and laws as two beams, as a pair (beam1 beam1). Its
+    points s and u must lie farther apart along the beam than
+    selfExclusion radii: a beam bent to the smallest radius of curvature
+    it can take, its own radius R (a hairpin whose legs touch), brings
+    two points within 2 R of each other (the distance of touching
+    centrelines) only at an arc distance of pi R or more (half a circle
+    of radius R), so every closer pair is a neighbour, not a contact;
+    the default 4 R keeps a margin of about a quarter of that. With
+    singlePass the part of lower arc length is slave.
+
 Usage
     Optional sub-dictionary \c contact of constant/beamProperties:
     \table
         Property       | Description                     | Required | Default
-        pairs          | all, or a list of beam pairs    | yes      |
+        pairs          | all, none, or a list of pairs   | yes      |
+                       | of different beams              |          |
                        | ((beam1 beam2) (beam1 beam3))   |          |
+        self           | the beams that may touch        | no       | none
+                       | themselves: all, or a list      |          |
+                       | (beam1 beam3) (self-contact)    |          |
+        selfExclusion  | self-contact: points closer     | no       | 4
+                       | along the beam than this times  |          |
+                       | its radius are no contact; > pi |          |
         searchDistance | margin added to the radii in    | no       | largest
                        | the search (> 0), m             |          | radius
         search         | everyStep or everyIteration     | no       | everyStep
@@ -75,6 +93,20 @@ Usage
         }
     }
     \endverbatim
+    Self-contact only (a hairpin pressing its legs together):
+    \verbatim
+    contact
+    {
+        pairs           none;
+        self            (beam1);
+        selfExclusion   4;
+        lineToLine
+        {
+            law         linearPenalty;
+            penalty     1e5;
+        }
+    }
+    \endverbatim
 
 SourceFiles
     contactSettings.C
@@ -109,6 +141,9 @@ class contactSettings
         //- Single pass: is beam i the slave of the pair (i, j)?
         boolList slave_;
 
+        //- Self-contact: the exclusion length in radii
+        scalar selfExclusion_;
+
         scalar searchDistance_;
 
         bool everyIteration_;
@@ -129,8 +164,16 @@ class contactSettings
 
     // Private Member Functions
 
-        //- Read pairs into allowed_ and slave_
-        void readPairs(const dictionary& dict, const beamCollection& beams);
+        //- Read pairs into allowed_ and slave_; true for 'pairs none'
+        bool readPairs(const dictionary& dict, const beamCollection& beams);
+
+        //- Read self and selfExclusion (allowed_ of (i, i))
+        void readSelf
+        (
+            const dictionary& dict,
+            const beamCollection& beams,
+            const bool noPairs
+        );
 
         //- Read the pointToPoint and lineToLine sub-dictionaries
         void readKinds(const dictionary& dict);
@@ -160,6 +203,24 @@ public:
 
         //- Does beam a pair with any other beam?
         bool paired(const label a) const;
+
+        //- May beam a touch itself?
+        bool self(const label a) const
+        {
+            return allowed_[a*nBeams_ + a];
+        }
+
+        //- Does beam a take part in the search (paired or self)?
+        bool searched(const label a) const
+        {
+            return self(a) || paired(a);
+        }
+
+        //- Self-contact: the exclusion length in radii
+        scalar selfExclusion() const
+        {
+            return selfExclusion_;
+        }
 
         scalar searchDistance() const
         {
