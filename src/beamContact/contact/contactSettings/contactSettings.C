@@ -153,9 +153,10 @@ void Foam::contactSettings::readSelf
     if (noPairs && !any)
     {
         FatalIOErrorInFunction(dict)
-            << "Dictionary " << dict.name() << " lets no beams touch:"
-            << " 'pairs none;' needs 'self (beam1 ...);' or 'self all;'"
-            << nl << exit(FatalIOError);
+            << "Entry 'pairs' none in dictionary " << dict.name()
+            << " lets no beams touch: with it, name the beams that touch"
+            << " themselves in 'self (beam1 ...);' or 'self all;'" << nl
+            << exit(FatalIOError);
     }
 
     // Two points closer along the beam than pi R can be less than 2 R
