@@ -62,12 +62,9 @@ int main(int argc, char *argv[])
 
     // Assembled Jacobian (dense copy)
     const beamSystem& sys = model.assemble(t, true);
-    if (model.contact().valid())
+    if (model.contact().size())
     {
-        const label nSurface =
-            model.surfaces().valid() ? model.surfaces()->nActive() : 0;
-        Info<< "active contacts: " << model.contact()->nActive() + nSurface
-            << nl;
+        Info<< "active contacts: " << model.nActiveContacts() << nl;
     }
     scalarSquareMatrix J(n, Zero);
     forAll(sys.blocks(), bi)

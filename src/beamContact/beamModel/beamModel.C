@@ -136,7 +136,6 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     thetaStored_(beams_.size()),
     thetaEndStored_(beams_.size()),
     contact_(),
-    surfaces_(),
     contactOutput_(),
     contactForce_(),
     contactGap_(),
@@ -155,28 +154,14 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     {
         const dictionary& contactDict =
             dictionaryChecks::subDict(properties_, "contact");
-        contact_.reset(new beamContactModel(contactDict, beams_));
-        if (contactDict.found("surfaces"))
-        {
-            surfaces_.reset
-            (
-                new surfaceContact
-                (
-                    contactDict,
-                    beams_,
-                    mesh.time(),
-                    contact_->searchDistance()
-                )
-            );
-        }
+        contact_ = contactKind::New(contactDict, beams_, mesh.time());
         contactOutput_.reset
         (
             new contactOutput
             (
                 beams_,
-                contact_.get(),
-                surfaces_.get(),
-                contact_->searchDistance()
+                contact_,
+                contactKind::searchDistance(contactDict, beams_)
             )
         );
         contactForce_.reset
@@ -230,9 +215,11 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     // A beam that cannot be held through contact must be held by its ends
     forAll(beams_, bi)
     {
-        const bool held =
-            (contact_.valid() && contact_->paired(bi))
-         || (surfaces_.valid() && surfaces_->touches(bi));
+        bool held = false;
+        for (const contactKind& k : contact_)
+        {
+            held = held || k.holds(bi);
+        }
         if (!held)
         {
             beams_[bi].checkSupports();
@@ -246,20 +233,15 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     {
         checkPoints();
     }
-    if (contact_.valid())
+    // A restart continues with the tracked pairs as written (a search now
+    // would track pairs that the straight run finds only in the next step,
+    // from other starting points)
+    for (contactKind& k : contact_)
     {
-        // A restart continues with the tracked pairs as written (a search
-        // now would track pairs that the straight run finds only in the
-        // next step, from other starting points)
-        if (!contact_->readState(mesh.time()))
+        if (!k.readState(mesh.time()))
         {
-            contact_->updateActiveSet(true);
+            k.updateActiveSet(true);
         }
-    }
-    if (surfaces_.valid() && !surfaces_->readState(mesh.time()))
-    {
-        surfaces_->evaluate(mesh.time().value());
-        surfaces_->updateActiveSet(true);
     }
     storeState();
 }
@@ -289,33 +271,15 @@ Foam::beamSystem& Foam::beamModel::assemble
     {
         b.assemble(t, system_, jac, tPrescribed);
     }
-    if (contact_.valid())
+    for (contactKind& k : contact_)
     {
-        contact_->evaluate();
-        if
-        (
-            iteration == 2
-         || (iteration > 2 && contact_->everyIteration())
-        )
+        k.evaluate(t);
+        if (iteration == 2 || (iteration > 2 && k.everyIteration()))
         {
-            contact_->updateActiveSet(false);
+            k.updateActiveSet(false);
         }
-        contact_->updateMultipliersInside(iteration);
-        contact_->addTo(system_, jac);
-    }
-    if (surfaces_.valid())
-    {
-        surfaces_->evaluate(t);
-        if
-        (
-            iteration == 2
-         || (iteration > 2 && contact_->everyIteration())
-        )
-        {
-            surfaces_->updateActiveSet(false);
-        }
-        surfaces_->updateMultipliersInside(iteration);
-        surfaces_->addTo(system_, jac);
+        k.updateMultipliersInside(iteration);
+        k.addTo(system_, jac);
     }
     return system_;
 }
@@ -323,34 +287,36 @@ Foam::beamSystem& Foam::beamModel::assemble
 
 bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
 {
-    if (contact_.valid() && beamPairsChanged(solver))
+    for (contactKind& k : contact_)
     {
-        return true;
+        if (contactChanged(k, solver))
+        {
+            return true;
+        }
     }
-    return
-        surfaces_.valid()
-     && (
-            surfaces_->updateActiveSet(true)
-         || surfaces_->updateMultipliersNested()
-        );
+    return false;
 }
 
 
-bool Foam::beamModel::beamPairsChanged(beamLinearSolver& solver)
+bool Foam::beamModel::contactChanged
+(
+    contactKind& k,
+    beamLinearSolver& solver
+)
 {
     // The active set, then the nested multiplier update; once more if the
     // update did not trust itself to switch contacts (the law then
     // switches them first)
-    typedef beamContactModel::nestedUpdate nestedUpdate;
+    typedef contactKind::nestedUpdate nestedUpdate;
     for (label pass = 0; pass < 2; ++pass)
     {
-        if (contact_->updateActiveSet(true))
+        if (k.updateActiveSet(true))
         {
             return true;
         }
         List<vector> dw, dpsi;
         const nestedUpdate update =
-            contact_->updateMultipliersNested(solver, system_, dw, dpsi);
+            k.updateMultipliersNested(solver, system_, dw, dpsi);
         if (update == nestedUpdate::updated)
         {
             if (dw.size())
@@ -370,10 +336,13 @@ bool Foam::beamModel::beamPairsChanged(beamLinearSolver& solver)
 
 Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
 {
-    string message(contact_.valid() ? contact_->passThrough(t) : string());
-    if (message.empty() && surfaces_.valid())
+    string message;
+    for (const contactKind& k : contact_)
     {
-        message = surfaces_->passThrough(t);
+        if (message.empty())
+        {
+            message = k.passThrough(t);
+        }
     }
     return message;
 }
@@ -381,9 +350,23 @@ Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
 
 Foam::scalar Foam::beamModel::contactSearchTime() const
 {
-    return
-        (contact_.valid() ? contact_->searchTime() : 0)
-      + (surfaces_.valid() ? surfaces_->searchTime() : 0);
+    scalar seconds = 0;
+    for (const contactKind& k : contact_)
+    {
+        seconds += k.searchTime();
+    }
+    return seconds;
+}
+
+
+Foam::label Foam::beamModel::nActiveContacts() const
+{
+    label n = 0;
+    for (const contactKind& k : contact_)
+    {
+        n += k.nActive();
+    }
+    return n;
 }
 
 
@@ -439,13 +422,9 @@ void Foam::beamModel::storeState()
             );
         }
     }
-    if (contact_.valid())
+    for (contactKind& k : contact_)
     {
-        contact_->storeState();
-    }
-    if (surfaces_.valid())
-    {
-        surfaces_->storeState();
+        k.storeState();
     }
 }
 
@@ -457,13 +436,9 @@ void Foam::beamModel::restoreState()
         beams_[bi].wRef() = wStored_[bi];
         beams_[bi].LambdaRef() = LambdaStored_[bi];
     }
-    if (contact_.valid())
+    for (contactKind& k : contact_)
     {
-        contact_->restoreState();
-    }
-    if (surfaces_.valid())
-    {
-        surfaces_->restoreState();
+        k.restoreState();
     }
     // Re-evaluate end nodes and faces of the restored state
     assemble(mesh_.time().value(), false);

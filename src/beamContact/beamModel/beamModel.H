@@ -31,8 +31,7 @@ SourceFiles
 
 #include "beamCollection.H"
 #include "beamSystem.H"
-#include "beamContactModel.H"
-#include "surfaceContact.H"
+#include "contactKind.H"
 #include "contactOutput.H"
 #include "volFields.H"
 #include "IOdictionary.H"
@@ -78,8 +77,9 @@ class beamModel
         List<FixedList<vector, 2>> thetaEndStored_;
 
         //- Contact (if constant/beamProperties has a contact dictionary)
-        autoPtr<beamContactModel> contact_;
-        autoPtr<surfaceContact> surfaces_;
+        //- Contact: the kinds the contact dictionary asks for (none if
+        //- constant/beamProperties has no contact dictionary)
+        PtrList<contactKind> contact_;
         autoPtr<contactOutput> contactOutput_;
         autoPtr<volVectorField> contactForce_;
         autoPtr<volScalarField> contactGap_;
@@ -117,8 +117,8 @@ class beamModel
         //- Patch index of an end patch of a beam
         label endPatch(const beam& b, const label e) const;
 
-        //- The beam-beam part of contactChanged
-        bool beamPairsChanged(beamLinearSolver& solver);
+        //- The part of contactChanged of kind k
+        bool contactChanged(contactKind& k, beamLinearSolver& solver);
 
 
 public:
@@ -146,17 +146,14 @@ public:
             return properties_;
         }
 
-        //- The contact model (invalid if the case has none)
-        const autoPtr<beamContactModel>& contact() const
+        //- The kinds of contact (empty if the case has none)
+        const PtrList<contactKind>& contact() const
         {
             return contact_;
         }
 
-        //- The contacts with rigid surfaces (invalid if the case has none)
-        const autoPtr<surfaceContact>& surfaces() const
-        {
-            return surfaces_;
-        }
+        //- Number of active contacts of all kinds
+        label nActiveContacts() const;
 
         //- Residual and (if jac) Jacobian of all beams and contacts at
         //- time t

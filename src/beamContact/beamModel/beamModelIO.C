@@ -80,20 +80,15 @@ void Foam::beamModel::updateFields()
         }
     }
 
-    if (contact_.valid())
+    if (contactForce_.valid())
     {
-        contact_->cellValues
-        (
-            contactForce_->primitiveFieldRef(),
-            contactGap_->primitiveFieldRef()
-        );
-        if (surfaces_.valid())
+        vectorField& force = contactForce_->primitiveFieldRef();
+        scalarField& gap = contactGap_->primitiveFieldRef();
+        force = Zero;
+        gap = contactOutput_->noGap();
+        for (const contactKind& k : contact_)
         {
-            surfaces_->addCellValues
-            (
-                contactForce_->primitiveFieldRef(),
-                contactGap_->primitiveFieldRef()
-            );
+            k.addCellValues(force, gap);
         }
         contactForce_->correctBoundaryConditions();
         contactGap_->correctBoundaryConditions();
@@ -157,13 +152,13 @@ void Foam::beamModel::writeStep()
     }
     os  << endl;
 
-    if (contact_.valid())
+    if (contactOutput_.valid())
     {
         contactOutput_->writeStep(mesh_.time());
     }
-    if (surfaces_.valid())
+    for (contactKind& k : contact_)
     {
-        surfaces_->writeStep(mesh_.time());
+        k.writeStep(mesh_.time());
     }
 }
 
@@ -258,14 +253,13 @@ void Foam::beamModel::write() const
         }
     );
 
-    if (contact_.valid())
+    for (const contactKind& k : contact_)
     {
-        contact_->writeState(mesh_.time());
-        contactOutput_->writeLineForces(mesh_.time());
+        k.write(mesh_.time());
     }
-    if (surfaces_.valid())
+    if (contactOutput_.valid())
     {
-        surfaces_->write(mesh_.time());
+        contactOutput_->writeLineForces(mesh_.time());
     }
 }
 

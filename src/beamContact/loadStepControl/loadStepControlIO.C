@@ -219,7 +219,7 @@ void Foam::loadStepControl::printTimes() const
 {
     const label precision = Info().precision(3);
     Info<< "Wall-clock time: assembly " << newton_.assemblyTime() << " s";
-    if (model_.contact().valid())
+    if (model_.contact().size())
     {
         Info<< " (contact search " << model_.contactSearchTime() << " s)";
     }

@@ -11,13 +11,24 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "beamContactModel.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(beamContactModel, 0);
+    addToRunTimeSelectionTable(contactKind, beamContactModel, dictionary);
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beamContactModel::beamContactModel
 (
     const dictionary& dict,
-    const beamCollection& beams
+    const beamCollection& beams,
+    const Time&
 )
 :
     beams_(beams),

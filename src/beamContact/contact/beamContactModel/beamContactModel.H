@@ -79,9 +79,7 @@ SourceFiles
 #ifndef beamContactModel_H
 #define beamContactModel_H
 
-#include "beamCollection.H"
-#include "beamSystem.H"
-#include "beamLinearSolver.H"
+#include "contactKind.H"
 #include "beamContactLaw.H"
 #include "contactSettings.H"
 #include "hermiteCentreline.H"
@@ -106,14 +104,9 @@ class contactTable;
 \*---------------------------------------------------------------------------*/
 
 class beamContactModel
+:
+    public contactKind
 {
-public:
-
-    //- Outcome of a nested multiplier update
-    enum class nestedUpdate { none, updated, refused };
-
-
-private:
 
     //- A kernel node in the system: its cell, end (or -1), the derivatives
     //- of its position (Pw, Ppsi) and rotation (Qpsi) with respect to the
@@ -297,8 +290,8 @@ private:
             DynamicList<contactPair>& found
         ) const;
 
-        //- Contact forces and smallest gaps per cell (of the line contacts
-        //- only: gaps of their slave cells)
+        //- Add the contact forces and take the smallest gaps per cell (of
+        //- the line contacts only: gaps of their slave cells)
         void sumCellValues
         (
             vectorField& force,
@@ -320,56 +313,49 @@ private:
 
 public:
 
+    //- Runtime type information
+    TypeName("pairs");
+
+
     // Constructors
 
         //- Construct from the contact dictionary
-        beamContactModel(const dictionary& dict, const beamCollection& beams);
+        beamContactModel
+        (
+            const dictionary& dict,
+            const beamCollection& beams,
+            const Time& runTime
+        );
 
 
-    // Member Functions
+    // Member Functions (of a contactKind: contactKind.H)
 
-        //- Centrelines and closest points of the current state (after the
-        //- beams' end nodes were updated)
-        void evaluate();
-
-        //- Add the contributions of the active pairs (the kernels keep
-        //- the node forces, for the output)
-        void addTo(beamSystem& system, const bool jac);
-
-        //- Number of active contacts
-        label nActive() const;
-
-        //- Does beam bi pair with any other beam (may contact hold it)?
-        bool paired(const label bi) const
+        //- A beam paired with another (self-contact does not hold it)
+        bool holds(const label bi) const
         {
             return settings_.paired(bi);
         }
 
-        //- Is the active set updated at every iteration?
         bool everyIteration() const
         {
             return settings_.everyIteration();
         }
 
-        //- Update the active set: search, and add the pairs the law makes
-        //- active; with release, also remove those it makes inactive
-        //- (only a converged state tells that a contact pulls). True if
-        //- the set changed
+        //- Centrelines and closest points of the current state (t unused)
+        void evaluate(const scalar t);
+
+        //- (The kernels keep the node forces, for the output)
+        void addTo(beamSystem& system, const bool jac);
+
         bool updateActiveSet(const bool release);
 
-        //- Augmented Lagrangian inside Newton: update the multipliers of
-        //- the active pairs from the last evaluation (iteration >= 3)
+        //- Update the multipliers of the active pairs from the last
+        //- evaluation (iteration >= 3)
         void updateMultipliersInside(const label iteration);
 
-        //- After a converged Newton solve: nested multiplier update if a
-        //- gap is above gapTolerance, with solver holding the factorised
-        //- tangent of the last iteration. updated: the multipliers changed
-        //- (or, inside Newton, a gap is not closed yet), with the
-        //- structure's linear response to the change (the predictor of
-        //- the next iteration) in dw, dpsi (else empty); refused: a
-        //- switching step not trusted (the updates of the step no longer
-        //- switch: the active set follows the law first, then the update
-        //- is made again)
+        //- Nested update if a gap is above gapTolerance (inside Newton:
+        //- updated while a gap is not closed yet); dw, dpsi: the predictor
+        //- of the next iteration; refused: a switching step not trusted
         nestedUpdate updateMultipliersNested
         (
             beamLinearSolver& solver,
@@ -378,51 +364,42 @@ public:
             List<vector>& dpsi
         );
 
-        //- Empty, or the message of a pass-through in the current state
         string passThrough(const scalar t) const;
 
-        //- Store the state as the last converged one (normals, pairs)
+        //- (Normals and pairs)
         void storeState();
 
-        //- Go back to the last converged state
         void restoreState();
 
-        //- Contact force and smallest gap per cell (global numbering)
-        void cellValues(vectorField& force, scalarField& gap) const;
+        label nActive() const;
 
-        //- The rows of the active contacts in contacts.dat, and their
-        //- part of the summary
-        void writeRows(const Time& runTime, contactTable& rows) const;
-
-        //- Write the tracked pairs to <time>/uniform/contactState
-        void writeState(const Time& runTime) const;
-
-        //- Is there line contact?
-        bool line() const
-        {
-            return settings_.line();
-        }
-
-        //- searchDistance of the contact dictionary
-        scalar searchDistance() const
-        {
-            return settings_.searchDistance();
-        }
-
-        //- Line forces (the node forces of the line contacts) and the
-        //- smallest gaps of their slave cells, per cell (global numbering)
-        void lineCellValues(vectorField& force, scalarField& gap) const
-        {
-            sumCellValues(force, gap, true);
-        }
-
-        //- Wall-clock seconds of the search so far
         scalar searchTime() const
         {
             return searchTime_;
         }
 
-        //- Read the tracked pairs of a restart, if written; true if read
+        void addCellValues(vectorField& force, scalarField& gap) const
+        {
+            sumCellValues(force, gap, false);
+        }
+
+        bool lineContact() const
+        {
+            return settings_.line();
+        }
+
+        //- (The node forces of the line contacts, the smallest gaps of
+        //- their slave cells)
+        void addLineValues(vectorField& force, scalarField& gap) const
+        {
+            sumCellValues(force, gap, true);
+        }
+
+        void writeRows(const Time& runTime, contactTable& rows) const;
+
+        //- The tracked pairs to <time>/uniform/contactState
+        void write(const Time& runTime) const;
+
         bool readState(const Time& runTime);
 };
 

@@ -252,7 +252,7 @@ Foam::label Foam::beamContactModel::cellOf
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::evaluate()
+void Foam::beamContactModel::evaluate(const scalar)
 {
     if (!settings_.beamPairs())
     {
@@ -289,10 +289,6 @@ void Foam::beamContactModel::sumCellValues
     const bool linesOnly
 ) const
 {
-    force.setSize(beams_.nCells());
-    gap.setSize(beams_.nCells());
-    force = Zero;
-    gap = settings_.searchDistance();
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
@@ -314,16 +310,6 @@ void Foam::beamContactModel::sumCellValues
             gap[cB] = min(gap[cB], k.gap);
         }
     }
-}
-
-
-void Foam::beamContactModel::cellValues
-(
-    vectorField& force,
-    scalarField& gap
-) const
-{
-    sumCellValues(force, gap, false);
 }
 
 

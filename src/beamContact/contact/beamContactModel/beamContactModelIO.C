@@ -51,7 +51,7 @@ void Foam::beamContactModel::writeRows
 }
 
 
-void Foam::beamContactModel::writeState(const Time& runTime) const
+void Foam::beamContactModel::write(const Time& runTime) const
 {
     // Multipliers to the last digit whatever the writePrecision (where the
     // nested update stops within gapTolerance depends on them)
@@ -143,7 +143,7 @@ bool Foam::beamContactModel::readState(const Time& runTime)
             }
         );
     }
-    evaluate();
+    evaluate(runTime.value());
     stored_ = pairs_;
     return true;
 }

@@ -20,14 +20,12 @@ License
 Foam::contactOutput::contactOutput
 (
     const beamCollection& beams,
-    const beamContactModel* beamPairs,
-    const surfaceContact* surfaces,
+    const PtrList<contactKind>& kinds,
     const scalar noGap
 )
 :
     beams_(beams),
-    beamPairs_(beamPairs),
-    surfaces_(surfaces),
+    kinds_(kinds),
     noGap_(noGap),
     contactsFile_(),
     summaryFile_()
@@ -61,13 +59,9 @@ void Foam::contactOutput::writeStep(const Time& runTime)
     }
 
     contactTable rows(noGap_);
-    if (beamPairs_)
+    for (const contactKind& k : kinds_)
     {
-        beamPairs_->writeRows(runTime, rows);
-    }
-    if (surfaces_)
-    {
-        surfaces_->writeRows(runTime, rows);
+        k.writeRows(runTime, rows);
     }
     OFstream& os = contactsFile_();
     rows.writeTo(os);
@@ -82,7 +76,12 @@ void Foam::contactOutput::writeStep(const Time& runTime)
 
 void Foam::contactOutput::writeLineForces(const Time& runTime) const
 {
-    if (!surfaces_ && !(beamPairs_ && beamPairs_->line()))
+    bool lines = false;
+    for (const contactKind& k : kinds_)
+    {
+        lines = lines || k.lineContact();
+    }
+    if (!lines)
     {
         return;
     }
@@ -92,13 +91,12 @@ void Foam::contactOutput::writeLineForces(const Time& runTime) const
     // of its contacts
     vectorField force(beams_.nCells(), Zero);
     scalarField gap(beams_.nCells(), noGap_);
-    if (beamPairs_)
+    for (const contactKind& k : kinds_)
     {
-        beamPairs_->lineCellValues(force, gap);
-    }
-    if (surfaces_)
-    {
-        surfaces_->addCellValues(force, gap);
+        if (k.lineContact())
+        {
+            k.addLineValues(force, gap);
+        }
     }
 
     const fileName dir

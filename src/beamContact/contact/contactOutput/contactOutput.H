@@ -26,8 +26,8 @@ SourceFiles
 #ifndef contactOutput_H
 #define contactOutput_H
 
-#include "beamContactModel.H"
-#include "surfaceContact.H"
+#include "contactKind.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,9 +44,8 @@ class contactOutput
 
         const beamCollection& beams_;
 
-        //- The kinds (either may be absent)
-        const beamContactModel* beamPairs_;
-        const surfaceContact* surfaces_;
+        //- The kinds of contact
+        const PtrList<contactKind>& kinds_;
 
         //- searchDistance: the gap where there is no contact
         scalar noGap_;
@@ -60,23 +59,29 @@ public:
 
     // Constructors
 
-        //- Construct for the kinds of contact (either may be null)
+        //- Construct for the kinds of contact; noGap: the gap written
+        //- where there is no contact (searchDistance)
         contactOutput
         (
             const beamCollection& beams,
-            const beamContactModel* beamPairs,
-            const surfaceContact* surfaces,
+            const PtrList<contactKind>& kinds,
             const scalar noGap
         );
 
 
     // Member Functions
 
+        //- The gap written where there is no contact
+        scalar noGap() const
+        {
+            return noGap_;
+        }
+
         //- Append the active contacts and the summary line of the step
         void writeStep(const Time& runTime);
 
         //- Write postProcessing/lineForce/<time>/<beam>.dat (cases with
-        //- line contact or surfaces)
+        //- a kind of line contact)
         void writeLineForces(const Time& runTime) const;
 };
 

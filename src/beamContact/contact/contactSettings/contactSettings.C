@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactSettings.H"
+#include "contactKind.H"
 #include "dictionaryChecks.H"
 #include "unitConversion.H"
 #include "Pair.H"
@@ -280,13 +281,7 @@ Foam::contactSettings::contactSettings
         beamPairs_ = beamPairs_ || a;
     }
 
-    scalar Rmax = 0;
-    for (const beam& b : beams)
-    {
-        Rmax = max(Rmax, b.section().radius());
-    }
-    searchDistance_ =
-        dictionaryChecks::getPositiveOrDefault(dict, "searchDistance", Rmax);
+    searchDistance_ = contactKind::searchDistance(dict, beams);
 
     everyIteration_ =
         dictionaryChecks::getChoiceOrDefault

@@ -12,8 +12,18 @@ License
 
 #include "surfaceContact.H"
 #include "dictionaryChecks.H"
+#include "addToRunTimeSelectionTable.H"
 
 #include <vector>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(surfaceContact, 0);
+    addToRunTimeSelectionTable(contactKind, surfaceContact, dictionary);
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -21,13 +31,17 @@ Foam::surfaceContact::surfaceContact
 (
     const dictionary& contactDict,
     const beamCollection& beams,
-    const Time& runTime,
-    const scalar searchDistance
+    const Time& runTime
 )
 :
     beams_(beams),
     surfaces_(),
-    searchDistance_(searchDistance),
+    searchDistance_(searchDistance(contactDict, beams)),
+    everyIteration_
+    (
+        contactDict.getOrDefault<word>("search", "everyStep")
+     == "everyIteration"
+    ),
     pairs_(),
     stored_(),
     time_(runTime.value()),
@@ -149,7 +163,7 @@ Foam::label Foam::surfaceContact::nActive() const
 }
 
 
-bool Foam::surfaceContact::touches(const label bi) const
+bool Foam::surfaceContact::holds(const label bi) const
 {
     for (const rigidSurface& S : surfaces_)
     {
@@ -177,7 +191,7 @@ void Foam::surfaceContact::evaluate(const scalar t)
 }
 
 
-void Foam::surfaceContact::addTo(beamSystem& system, const bool jac) const
+void Foam::surfaceContact::addTo(beamSystem& system, const bool jac)
 {
     for (const pair& p : pairs_)
     {
@@ -268,7 +282,14 @@ void Foam::surfaceContact::updateMultipliersInside(const label iteration)
 }
 
 
-bool Foam::surfaceContact::updateMultipliersNested()
+Foam::contactKind::nestedUpdate
+Foam::surfaceContact::updateMultipliersNested
+(
+    beamLinearSolver&,
+    const beamSystem&,
+    List<vector>&,
+    List<vector>&
+)
 {
     bool due = false;
     bool inside = false;
@@ -287,7 +308,7 @@ bool Foam::surfaceContact::updateMultipliersNested()
     }
     if (!due && !inside)
     {
-        return false;
+        return nestedUpdate::none;
     }
     if (updates_ >= maxUpdates)
     {
@@ -297,13 +318,13 @@ bool Foam::surfaceContact::updateMultipliersNested()
             << " gap |g| = " << worst << " m still above gapTolerance: the"
             << " step is accepted as a penalty solution; raise maxUpdates"
             << " or take smaller steps" << endl;
-        return false;
+        return nestedUpdate::none;
     }
     ++updates_;
     if (inside)
     {
         // Inside Newton: the updates go on in the next iterations
-        return true;
+        return nestedUpdate::updated;
     }
     for (pair& p : pairs_)
     {
@@ -314,7 +335,7 @@ bool Foam::surfaceContact::updateMultipliersNested()
             setForce(p);
         }
     }
-    return true;
+    return nestedUpdate::updated;
 }
 
 

@@ -63,8 +63,8 @@ SourceFiles
 #ifndef surfaceContact_H
 #define surfaceContact_H
 
+#include "contactKind.H"
 #include "rigidSurface.H"
-#include "beamSystem.H"
 #include "OFstream.H"
 #include "PtrList.H"
 #include "clockTime.H"
@@ -74,13 +74,13 @@ SourceFiles
 namespace Foam
 {
 
-class contactTable;
-
 /*---------------------------------------------------------------------------*\
                        Class surfaceContact Declaration
 \*---------------------------------------------------------------------------*/
 
 class surfaceContact
+:
+    public contactKind
 {
 public:
 
@@ -142,6 +142,9 @@ private:
         //- Margin of the search beyond the radius, m
         scalar searchDistance_;
 
+        //- Is the active set updated at every iteration?
+        bool everyIteration_;
+
         //- Tracked pairs and those of the last converged step
         DynamicList<pair> pairs_;
         DynamicList<pair> stored_;
@@ -176,6 +179,10 @@ private:
 
 public:
 
+    //- Runtime type information
+    TypeName("surfaces");
+
+
     // Constructors
 
         //- Construct from the contact dictionary (its surfaces entry)
@@ -183,68 +190,72 @@ public:
         (
             const dictionary& contactDict,
             const beamCollection& beams,
-            const Time& runTime,
-            const scalar searchDistance
+            const Time& runTime
         );
 
 
-    // Member Functions
+    // Member Functions (of a contactKind: contactKind.H)
 
-        //- Number of active contacts
+        //- A beam that touches a surface
+        bool holds(const label bi) const;
+
+        bool everyIteration() const
+        {
+            return everyIteration_;
+        }
+
+        void evaluate(const scalar t);
+
+        void addTo(beamSystem& system, const bool jac);
+
+        bool updateActiveSet(const bool release);
+
+        void updateMultipliersInside(const label iteration);
+
+        //- The nested (Uzawa) update of the multipliers if a gap is above
+        //- gapTolerance: updated (no predictor: dw, dpsi empty) or none
+        nestedUpdate updateMultipliersNested
+        (
+            beamLinearSolver& solver,
+            const beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        );
+
+        string passThrough(const scalar t) const;
+
+        void storeState();
+
+        void restoreState();
+
         label nActive() const;
 
-        //- Wall-clock seconds of the search so far
         scalar searchTime() const
         {
             return searchTime_;
         }
 
-        //- May beam bi be held by a surface?
-        bool touches(const label bi) const;
-
-        //- Nearest points, gaps and forces of the state at time t
-        void evaluate(const scalar t);
-
-        //- Add the forces of the active pairs
-        void addTo(beamSystem& system, const bool jac) const;
-
-        //- Search and switch on the pairs the law makes active; with
-        //- release, also switch off those it makes inactive. True if the
-        //- active set changed
-        bool updateActiveSet(const bool release);
-
-        //- Augmented Lagrangian inside Newton (iteration >= 3)
-        void updateMultipliersInside(const label iteration);
-
-        //- After a converged Newton solve: the nested (Uzawa) update of
-        //- the multipliers if a gap is above gapTolerance; true if made
-        bool updateMultipliersNested();
-
-        //- Empty, or the message of a pass-through
-        string passThrough(const scalar t) const;
-
-        //- Store the state as the last converged one
-        void storeState();
-
-        //- Go back to the last converged state
-        void restoreState();
-
-        //- Add the forces and the smallest gaps of the active pairs per
-        //- cell (global numbering)
         void addCellValues(vectorField& force, scalarField& gap) const;
 
-        //- The rows of the active pairs in contacts.dat, and their part of
-        //- the summary
+        bool lineContact() const
+        {
+            return true;
+        }
+
+        void addLineValues(vectorField& force, scalarField& gap) const
+        {
+            addCellValues(force, gap);
+        }
+
         void writeRows(const Time& runTime, contactTable& table) const;
 
         //- Append the resultants on the surfaces to surfaceForces.dat
         void writeStep(const Time& runTime);
 
-        //- Write the tracked pairs (uniform/surfaceContactState) and the
+        //- The tracked pairs (uniform/surfaceContactState) and the
         //- surfaces (postProcessing/surfaces/<time>/<name>.vtk)
         void write(const Time& runTime) const;
 
-        //- Read the tracked pairs of a restart, if written; true if read
         bool readState(const Time& runTime);
 };
 

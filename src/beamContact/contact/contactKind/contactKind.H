@@ -1,0 +1,224 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+Class
+    Foam::contactKind
+
+Description
+    Abstract kind of contact: a part that adds to the coupled system of the
+    beams (as the beams do), with its search, its kernels, its active set,
+    its multipliers, its state and its output. beamModel holds the kinds
+    that the contact dictionary asks for and calls them in one order:
+
+        per evaluation   evaluate(t) -> [updateActiveSet(false)]
+                         -> updateMultipliersInside(iteration) -> addTo
+        per converged    updateActiveSet(true), then
+        Newton solve     updateMultipliersNested (a change: Newton goes on)
+        per step         passThrough, storeState (or restoreState),
+                         writeRows and writeStep
+        per write        write
+
+    A kind is selected by the entry of the contact dictionary that asks
+    for it (the key of its constructor table): \c pairs (required) for
+    beam-to-beam contact (point, line and self-contact, beamContactModel),
+    \c surfaces for contact with rigid surfaces (surfaceContact).
+
+Usage
+    Entries of contact { ... } in constant/beamProperties: those of the
+    kinds (contactSettings.H, surfaceContact.H).
+
+SourceFiles
+    contactKind.C
+    contactKindNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactKind_H
+#define contactKind_H
+
+#include "beamCollection.H"
+#include "beamSystem.H"
+#include "beamLinearSolver.H"
+#include "Time.H"
+#include "PtrList.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class contactTable;
+
+/*---------------------------------------------------------------------------*\
+                         Class contactKind Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactKind
+{
+public:
+
+    //- Outcome of a nested multiplier update
+    enum class nestedUpdate { none, updated, refused };
+
+
+    //- Runtime type information
+    TypeName("contactKind");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            contactKind,
+            dictionary,
+            (
+                const dictionary& contactDict,
+                const beamCollection& beams,
+                const Time& runTime
+            ),
+            (contactDict, beams, runTime)
+        );
+
+
+    // Constructors
+
+        contactKind() = default;
+
+
+    // Selectors
+
+        //- The kinds the contact dictionary asks for, in the order of
+        //- their keys
+        static PtrList<contactKind> New
+        (
+            const dictionary& contactDict,
+            const beamCollection& beams,
+            const Time& runTime
+        );
+
+
+    // Static Member Functions
+
+        //- The searchDistance entry of the contact dictionary (> 0, m;
+        //- default the largest radius)
+        static scalar searchDistance
+        (
+            const dictionary& contactDict,
+            const beamCollection& beams
+        );
+
+
+    //- Destructor
+    virtual ~contactKind() = default;
+
+
+    // Member Functions
+
+        //- May beam bi be held through this kind of contact?
+        virtual bool holds(const label bi) const = 0;
+
+        //- Is the active set updated at every iteration?
+        virtual bool everyIteration() const = 0;
+
+        //- Kernels of the current state at time t (after the beams' end
+        //- nodes were updated)
+        virtual void evaluate(const scalar t) = 0;
+
+        //- Add the contributions of the active contacts
+        virtual void addTo(beamSystem& system, const bool jac) = 0;
+
+        //- Search and switch on the contacts the law makes active; with
+        //- release, also switch off those it makes inactive (only a
+        //- converged state tells that a contact pulls). True if the active
+        //- set changed
+        virtual bool updateActiveSet(const bool release) = 0;
+
+        //- Augmented Lagrangian inside Newton (from iteration 3)
+        virtual void updateMultipliersInside(const label iteration) = 0;
+
+        //- After a converged Newton solve, with solver holding the
+        //- factorised tangent of system: the nested multiplier update.
+        //- updated: the multipliers changed, with the structure's linear
+        //- response to the change in dw, dpsi (or empty); refused: the
+        //- update did not trust itself to switch contacts (the active set
+        //- is updated first, then the update made again)
+        virtual nestedUpdate updateMultipliersNested
+        (
+            beamLinearSolver& solver,
+            const beamSystem& system,
+            List<vector>& dw,
+            List<vector>& dpsi
+        ) = 0;
+
+        //- Empty, or the message of a pass-through in the current state
+        virtual string passThrough(const scalar t) const = 0;
+
+        //- Store the state as the last converged one
+        virtual void storeState() = 0;
+
+        //- Go back to the last converged state
+        virtual void restoreState() = 0;
+
+        //- Number of active contacts
+        virtual label nActive() const = 0;
+
+        //- Wall-clock seconds of the search so far
+        virtual scalar searchTime() const = 0;
+
+        //- Add the contact forces of the active contacts per cell (global
+        //- numbering) and take the smallest gaps
+        virtual void addCellValues
+        (
+            vectorField& force,
+            scalarField& gap
+        ) const = 0;
+
+        //- Has this kind line contacts (forces per unit length on cells)?
+        virtual bool lineContact() const = 0;
+
+        //- The same for the line contacts only (lineForce files)
+        virtual void addLineValues
+        (
+            vectorField& force,
+            scalarField& gap
+        ) const = 0;
+
+        //- The rows of the active contacts in contacts.dat, and their
+        //- part of the summary
+        virtual void writeRows
+        (
+            const Time& runTime,
+            contactTable& rows
+        ) const = 0;
+
+        //- Append a converged step to the kind's own files, if any
+        virtual void writeStep(const Time&)
+        {}
+
+        //- Write the state for a restart (and the kind's own files of a
+        //- written time)
+        virtual void write(const Time& runTime) const = 0;
+
+        //- Read the state of a restart, if written; true if read
+        virtual bool readState(const Time& runTime) = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
