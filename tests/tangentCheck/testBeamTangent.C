@@ -61,7 +61,8 @@ int main(int argc, char *argv[])
     model.correct(dw, dpsi);
 
     // Assembled Jacobian (dense copy)
-    const beamSystem& sys = model.assemble(t, true);
+    beamSystem sys(nCells);
+    model.assemble(sys, t, true);
     if (model.contact().size())
     {
         Info<< "active contacts: " << model.nActiveContacts() << nl;
@@ -88,7 +89,8 @@ int main(int argc, char *argv[])
     // Central differences in the increments (dw, dpsi)
     auto residual = [&](scalarField& R)
     {
-        const beamSystem& s = model.assemble(t, false);
+        beamSystem& s = sys;
+        model.assemble(s, t, false);
         for (label c = 0; c < nCells; ++c)
         {
             for (label i = 0; i < 3; ++i)

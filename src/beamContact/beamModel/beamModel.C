@@ -130,7 +130,6 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     Theta_(readField(mesh, "Theta")),
     force_(outputField<vector>(mesh, "beamForce", dimForce)),
     moment_(outputField<vector>(mesh, "beamMoment", dimForce*dimLength)),
-    system_(beams_.nCells()),
     wStored_(beams_.size()),
     LambdaStored_(beams_.size()),
     thetaStored_(beams_.size()),
@@ -228,7 +227,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
     // End nodes of the initial state (the points of a restart are of
     // that); the contacts of a restart, or of a search
-    assemble(mesh.time().value(), false);
+    evaluate(mesh.time().value());
     if (!referencePoints)
     {
         checkPoints();
@@ -249,8 +248,9 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::beamSystem& Foam::beamModel::assemble
+void Foam::beamModel::assemble
 (
+    beamSystem& system,
     const scalar t,
     const bool jac,
     const scalar tPrescribed,
@@ -261,15 +261,15 @@ Foam::beamSystem& Foam::beamModel::assemble
     // iteration, which the nested multiplier update reads)
     if (jac)
     {
-        system_.reset();
+        system.reset();
     }
     else
     {
-        system_.resetResiduals();
+        system.resetResiduals();
     }
     for (beam& b : beams_)
     {
-        b.assemble(t, system_, jac, tPrescribed);
+        b.assemble(t, system, jac, tPrescribed);
     }
     for (contactKind& k : contact_)
     {
@@ -279,94 +279,15 @@ Foam::beamSystem& Foam::beamModel::assemble
             k.updateActiveSet(false);
         }
         k.updateMultipliersInside(iteration);
-        k.addTo(system_, jac);
+        k.addTo(system, jac);
     }
-    return system_;
 }
 
 
-bool Foam::beamModel::contactChanged(beamLinearSolver& solver)
+void Foam::beamModel::evaluate(const scalar t)
 {
-    for (contactKind& k : contact_)
-    {
-        if (contactChanged(k, solver))
-        {
-            return true;
-        }
-    }
-    return false;
-}
-
-
-bool Foam::beamModel::contactChanged
-(
-    contactKind& k,
-    beamLinearSolver& solver
-)
-{
-    // The active set, then the nested multiplier update; once more if the
-    // update did not trust itself to switch contacts (the law then
-    // switches them first)
-    typedef contactKind::nestedUpdate nestedUpdate;
-    for (label pass = 0; pass < 2; ++pass)
-    {
-        if (k.updateActiveSet(true))
-        {
-            return true;
-        }
-        List<vector> dw, dpsi;
-        const nestedUpdate update =
-            k.updateMultipliersNested(solver, system_, dw, dpsi);
-        if (update == nestedUpdate::updated)
-        {
-            if (dw.size())
-            {
-                correct(dw, dpsi);
-            }
-            return true;
-        }
-        if (update == nestedUpdate::none)
-        {
-            return false;
-        }
-    }
-    return false;
-}
-
-
-Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
-{
-    string message;
-    for (const contactKind& k : contact_)
-    {
-        if (message.empty())
-        {
-            message = k.passThrough(t);
-        }
-    }
-    return message;
-}
-
-
-Foam::scalar Foam::beamModel::contactSearchTime() const
-{
-    scalar seconds = 0;
-    for (const contactKind& k : contact_)
-    {
-        seconds += k.searchTime();
-    }
-    return seconds;
-}
-
-
-Foam::label Foam::beamModel::nActiveContacts() const
-{
-    label n = 0;
-    for (const contactKind& k : contact_)
-    {
-        n += k.nActive();
-    }
-    return n;
+    beamSystem system(beams_.nCells());
+    assemble(system, t, false);
 }
 
 
@@ -441,7 +362,7 @@ void Foam::beamModel::restoreState()
         k.restoreState();
     }
     // Re-evaluate end nodes and faces of the restored state
-    assemble(mesh_.time().value(), false);
+    evaluate(mesh_.time().value());
 }
 
 

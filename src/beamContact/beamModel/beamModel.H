@@ -21,6 +21,7 @@ Description
 
 SourceFiles
     beamModel.C
+    beamModelContact.C
     beamModelIO.C
     beamModelChecks.C
 
@@ -63,9 +64,6 @@ class beamModel
         volVectorField Theta_;
         volVectorField force_;
         volVectorField moment_;
-
-        //- The coupled system
-        beamSystem system_;
 
         //- Last converged state
         List<vectorField> wStored_;
@@ -118,7 +116,16 @@ class beamModel
         label endPatch(const beam& b, const label e) const;
 
         //- The part of contactChanged of kind k
-        bool contactChanged(contactKind& k, beamLinearSolver& solver);
+        bool contactChanged
+        (
+            contactKind& k,
+            beamLinearSolver& solver,
+            const beamSystem& system
+        );
+
+        //- End nodes, faces and contact kernels of the state at time t
+        //- (an assembly of the residuals into a scratch system)
+        void evaluate(const scalar t);
 
 
 public:
@@ -156,33 +163,41 @@ public:
         label nActiveContacts() const;
 
         //- Residual and (if jac) Jacobian of all beams and contacts at
-        //- time t
-        beamSystem& assemble(const scalar t, const bool jac = true)
+        //- time t into system
+        void assemble(beamSystem& system, const scalar t, const bool jac)
         {
-            return assemble(t, jac, t, 0);
+            assemble(system, t, jac, t, 0);
         }
 
         //- Residual and Jacobian of Newton iteration `iteration` (0: an
-        //- evaluation outside Newton). With tPrescribed != t (predictor)
-        //- the prescribed end values are those of tPrescribed and their
-        //- change to t enters linearised (beam::assemble). The contact
-        //- active set is updated at iteration 2 (after the predictor), or
-        //- at every iteration > 1 with search everyIteration;
-        //- augmented Lagrangian multipliers inside Newton from iteration 3
-        beamSystem& assemble
+        //- evaluation outside Newton) into system. With tPrescribed != t
+        //- (predictor) the prescribed end values are those of tPrescribed
+        //- and their change to t enters linearised (beam::assemble). Each
+        //- contact kind's active set is updated at iteration 2 (after the
+        //- predictor), or at every iteration > 1 with search
+        //- everyIteration; augmented Lagrangian multipliers inside Newton
+        //- from iteration 3. Residuals only (jac false): the blocks keep
+        //- the tangent of the last Newton iteration, which the nested
+        //- multiplier update reads
+        void assemble
         (
+            beamSystem& system,
             const scalar t,
             const bool jac,
             const scalar tPrescribed,
             const label iteration
         );
 
-        //- After a converged Newton solve: re-check the contact active set
-        //- and make the nested multiplier update; true if either changed
-        //- (the step is not converged yet). solver holds the factorised
-        //- tangent of the last Newton iteration. A multiplier update also
+        //- After a converged Newton solve, with solver holding the
+        //- factorised tangent of system: re-check the contact active sets
+        //- and make the nested multiplier updates; true if either changed
+        //- (the step needs another Newton solve). A multiplier update also
         //- moves the beams by their linear response to it
-        bool contactChanged(beamLinearSolver& solver);
+        bool contactChanged
+        (
+            beamLinearSolver& solver,
+            const beamSystem& system
+        );
 
         //- Empty, or the message of a contact pass-through
         string contactPassThrough(const scalar t) const;

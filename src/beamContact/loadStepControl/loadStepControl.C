@@ -142,11 +142,32 @@ Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
         return os.str();
     }
 
-    if (newton_.solve(model_, runTime_.value(), tPrevious))
+    // The step: Newton solves until the contact sets and multipliers hold
+    // (a change of them starts a new solve)
+    const scalar t = runTime_.value();
+    newton_.start(model_);
+    for (label solves = 1; ; ++solves)
     {
-        return string();
+        if (!newton_.solve(model_, t, tPrevious))
+        {
+            return newton_.failure(runTime_.timeName());
+        }
+        if (!newton_.contactChanged(model_))
+        {
+            break;
+        }
+        if (solves == maxSolves)
+        {
+            OStringStream os;
+            os  << "The contact active sets and multipliers did not settle"
+                << " at time " << runTime_.timeName() << " within "
+                << maxSolves << " Newton solves (" << newton_.iterations()
+                << " iterations). Take smaller steps, or check the contact"
+                << " laws (a penalty far too small or too large?)";
+            return os.str();
+        }
     }
-    return newton_.failure(runTime_.timeName());
+    return model_.contactPassThrough(t);
 }
 
 
@@ -156,7 +177,7 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
 :
     runTime_(runTime),
     model_(model),
-    newton_(newtonDict(model), controlKeywords),
+    newton_(newtonDict(model), model.beams().nCells(), controlKeywords),
     adjust_(false),
     maxDeltaT_(GREAT),
     minDeltaT_(0),

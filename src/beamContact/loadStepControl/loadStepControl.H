@@ -110,6 +110,11 @@ namespace Foam
 
 class loadStepControl
 {
+    //- Newton solves of a step (one, and one more per change of the
+    //- contact sets or multipliers)
+    static const label maxSolves = 200;
+
+
     // Private Data
 
         Time& runTime_;

@@ -37,6 +37,7 @@ namespace
 Foam::newtonSolver::newtonSolver
 (
     const dictionary& dict,
+    const label nCells,
     const wordList& otherKeywords
 )
 :
@@ -45,6 +46,7 @@ Foam::newtonSolver::newtonSolver
     relativeTolerance_(-1),
     correctionTolerance_(-1),
     linearSolver_(),
+    system_(nCells),
     dw_(),
     dpsi_(),
     iterations_(0),
@@ -53,7 +55,8 @@ Foam::newtonSolver::newtonSolver
     correction_(0),
     singular_(false),
     diverged_(false),
-    passThrough_(),
+    confirm_(false),
+    Lmax_(0),
     timer_(),
     assemblyTime_(0),
     solveTime_(0)
@@ -158,6 +161,26 @@ bool Foam::newtonSolver::converged
 }
 
 
+void Foam::newtonSolver::start(const beamModel& model)
+{
+    iterations_ = 0;
+    singular_ = false;
+    diverged_ = false;
+    firstIterations_ = 0;
+    residual_ = 0;
+    correction_ = 0;
+    confirm_ = false;
+
+    // A correction beyond 100 times the longest beam (or 1e3 rad) is
+    // divergence, not a Newton step
+    Lmax_ = 0;
+    for (const beam& b : model.beams())
+    {
+        Lmax_ = max(Lmax_, b.length());
+    }
+}
+
+
 bool Foam::newtonSolver::solve
 (
     beamModel& model,
@@ -165,48 +188,30 @@ bool Foam::newtonSolver::solve
     const scalar tPrevious
 )
 {
-    singular_ = false;
-    diverged_ = false;
-    firstIterations_ = 0;
-    residual_ = 0;
-    correction_ = 0;
-    passThrough_.clear();
-
-    // A correction beyond 100 times the longest beam (or 1e3 rad) is
-    // divergence, not a Newton step
-    scalar Lmax = 0;
-    for (const beam& b : model.beams())
-    {
-        Lmax = max(Lmax, b.length());
-    }
-
-    // maxIterations bounds each Newton solve: a change of the contact
-    // set or of the multipliers starts a new one (its iterations are
-    // those of the update, not of a step that is too large); at most
-    // maxSolves of them in a step
-    bool confirm = false;
-    label solveStart = 0;
-    label solves = 1;
+    // The iterations of the step go on from those of its last solve (the
+    // first of the step is the predictor)
+    const label solveStart = iterations_;
     for
     (
-        iterations_ = 1;
+        ++iterations_;
         iterations_ - solveStart <= maxIterations_;
         ++iterations_
     )
     {
         timer_.timeIncrement();
-        beamSystem& system = model.assemble
+        model.assemble
         (
+            system_,
             t,
             true,
             iterations_ == 1 ? tPrevious : t,
             iterations_
         );
-        residual_ = system.residualNorm();
+        residual_ = system_.residualNorm();
         if (iterations_ == 1)
         {
             // Drop the blocks of contacts gone since the last step
-            system.compact();
+            system_.compact();
         }
         assemblyTime_ += timer_.timeIncrement();
 
@@ -220,16 +225,16 @@ bool Foam::newtonSolver::solve
         // the correction with the factors of that iteration (a modified
         // Newton step, accurate to the square of the last correction),
         // without factorising again
-        const bool small = residualSmall(model, system, Lmax);
-        confirm = !confirm && iterations_ > 1 && small;
+        const bool small = residualSmall(model, system_, Lmax_);
+        confirm_ = !confirm_ && iterations_ > 1 && small;
         bool solved = true;
-        if (confirm)
+        if (confirm_)
         {
-            linearSolver_->solveAgain(system.Rn(), system.Rm(), dw_, dpsi_);
+            linearSolver_->solveAgain(system_.Rn(), system_.Rm(), dw_, dpsi_);
         }
         else
         {
-            solved = linearSolver_->solve(system, dw_, dpsi_);
+            solved = linearSolver_->solve(system_, dw_, dpsi_);
         }
         solveTime_ += timer_.timeIncrement();
         if (!solved)
@@ -247,7 +252,7 @@ bool Foam::newtonSolver::solve
         const scalar dwNorm = norm(dw_);
         const scalar dpsiNorm = norm(dpsi_);
         correction_ = max(dwNorm, dpsiNorm);
-        if (!(dwNorm < 100*Lmax && dpsiNorm < 1e3))
+        if (!(dwNorm < 100*Lmax_ && dpsiNorm < 1e3))
         {
             diverged_ = true;
             return false;
@@ -261,27 +266,19 @@ bool Foam::newtonSolver::solve
             << ", |dpsi| = " << dpsiNorm << nl;
         Info().precision(precision);
 
-        if (converged(small, dwNorm, dpsiNorm, Lmax))
+        if (converged(small, dwNorm, dpsiNorm, Lmax_))
         {
             // End nodes and face resultants of the corrected state; not
-            // converged while an end rotation under its moment is not, or
-            // while the contact active set or multipliers change
-            model.assemble(t, false);
-            const bool ends = model.endsConverged();
-            if (ends && !firstIterations_)
-            {
-                firstIterations_ = iterations_;
-            }
-            const bool changed = ends && model.contactChanged(*linearSolver_);
+            // converged while an end rotation under its moment is not
+            model.assemble(system_, t, false);
             assemblyTime_ += timer_.timeIncrement();
-            if (ends && !changed)
+            if (model.endsConverged())
             {
-                passThrough_ = model.contactPassThrough(t);
-                return passThrough_.empty();
-            }
-            if (changed && ++solves <= maxSolves)
-            {
-                solveStart = iterations_;
+                if (!firstIterations_)
+                {
+                    firstIterations_ = iterations_;
+                }
+                return true;
             }
         }
     }
@@ -290,14 +287,19 @@ bool Foam::newtonSolver::solve
 }
 
 
+bool Foam::newtonSolver::contactChanged(beamModel& model)
+{
+    timer_.timeIncrement();
+    const bool changed = model.contactChanged(*linearSolver_, system_);
+    assemblyTime_ += timer_.timeIncrement();
+    return changed;
+}
+
+
 Foam::string Foam::newtonSolver::failure(const word& time) const
 {
     OStringStream os;
-    if (!passThrough_.empty())
-    {
-        os  << passThrough_.c_str();
-    }
-    else if
+    if
     (
         (diverged_ || singular_)
      && !(residual_ < 1e150 && std::isfinite(correction_))

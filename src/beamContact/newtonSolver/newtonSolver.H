@@ -96,11 +96,6 @@ namespace Foam
 
 class newtonSolver
 {
-    //- Newton solves of a step (one, and one more per change of the
-    //- contact set or of the multipliers)
-    static const label maxSolves = 200;
-
-
     // Private Data
 
         label maxIterations_;
@@ -112,6 +107,9 @@ class newtonSolver
 
         //- Linear solver of the coupled system
         autoPtr<beamLinearSolver> linearSolver_;
+
+        //- The coupled system (residuals, tangent blocks)
+        beamSystem system_;
 
         //- Corrections
         List<vector> dw_;
@@ -133,8 +131,12 @@ class newtonSolver
         //- 100 beam lengths or 1e3 rad)?
         bool diverged_;
 
-        //- Contact pass-through of the last solve (empty if none)
-        string passThrough_;
+        //- Was the last iteration's correction a confirming one (with
+        //- the factors of the iteration before)?
+        bool confirm_;
+
+        //- The longest beam (the scale of a diverging correction)
+        scalar Lmax_;
 
         //- Wall-clock seconds spent in assembly and in the linear solver
         clockTime timer_;
@@ -172,23 +174,36 @@ public:
         newtonSolver
         (
             const dictionary& dict,
+            const label nCells,
             const wordList& otherKeywords = wordList()
         );
 
 
     // Member Functions
 
-        //- Solve the step from the state converged at tPrevious to time
-        //- t; true if converged. The first iteration is a predictor: it
-        //- applies the change of prescribed end values linearised
+        //- Start a step: reset the iterations and statistics
+        void start(const beamModel& model);
+
+        //- One Newton solve of the step from the state converged at
+        //- tPrevious to time t, from the current state, with at most
+        //- maxIterations iterations; true if converged (the residual and
+        //- the correction small, the end rotations converged). The first
+        //- iteration of the step is a predictor: it applies the change of
+        //- prescribed end values linearised
         bool solve(beamModel& model, const scalar t, const scalar tPrevious);
+
+        //- After a converged solve: the contacts' active set and
+        //- multiplier updates (beamModel::contactChanged) with the
+        //- factorised tangent of the last iteration; true if they changed
+        //- (the step needs another solve)
+        bool contactChanged(beamModel& model);
 
         label maxIterations() const
         {
             return maxIterations_;
         }
 
-        //- Iterations, last |R| and last |phi| of the last solve
+        //- Iterations of the step so far, last |R| and last |phi|
         label iterations() const
         {
             return iterations_;

@@ -56,6 +56,7 @@ Usage
 
 SourceFiles
     surfaceContact.C
+    surfaceContactMultipliers.C
     surfaceContactIO.C
 
 \*---------------------------------------------------------------------------*/
