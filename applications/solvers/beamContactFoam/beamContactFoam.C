@@ -21,7 +21,7 @@ Description
     fully coupled system of all beams and their contacts.
 
     Reads constant/beamProperties (with its optional contact dictionary:
-    contactSettings.H, beamContactModel.H), 0/W, 0/Theta and the newton
+    contactSettings.H, beamToBeamContact.H), 0/W, 0/Theta and the newton
     dictionary of system/fvSolution. A step that does not converge, or
     after which two beams have passed through each other, is cut back
     (adjustTimeStep yes) or writes the last converged state and stops

@@ -12,7 +12,7 @@ Class
     Foam::contactPair
 
 Description
-    A contact tracked by beamContactModel: its kind, beams, closest points,
+    A contact tracked by beamToBeamContact: its kind, beams, closest points,
     side, multiplier and state. An aggregate, initialised as
     {line, beamA, beamB, s, u, normal, lambda, active, valid, switched}.
 

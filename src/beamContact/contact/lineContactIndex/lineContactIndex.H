@@ -16,7 +16,7 @@ Description
     The line contacts at each slave cell: per cell (global numbering) a
     chain of entries, each a master beam and a value (the index of the
     contact in its list). Inserting and finding cost a few array reads, no
-    hashing or allocation once grown: beamContactModel::updateActiveSet
+    hashing or allocation once grown: beamToBeamContact::updateActiveSet
     uses it to tell a tracked line contact from a new one.
 
 SourceFiles

@@ -17,12 +17,12 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::beamContactModel::multiplierStencils
+void Foam::beamToBeamContact::multiplierStencils
 (
     const labelUList& due,
     multiplierStencil& S
@@ -61,7 +61,7 @@ void Foam::beamContactModel::multiplierStencils
 }
 
 
-Foam::scalar Foam::beamContactModel::shortWaveStiffness
+Foam::scalar Foam::beamToBeamContact::shortWaveStiffness
 (
     const label i
 ) const

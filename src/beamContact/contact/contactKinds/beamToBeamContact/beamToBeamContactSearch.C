@@ -10,13 +10,13 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "contactSearch.H"
 #include "StringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::beamContactModel::sameContact
+bool Foam::beamToBeamContact::sameContact
 (
     const contactPair& p,
     const contactPair& q
@@ -41,7 +41,7 @@ bool Foam::beamContactModel::sameContact
 }
 
 
-bool Foam::beamContactModel::excluded
+bool Foam::beamToBeamContact::excluded
 (
     const label bA,
     const label bB,
@@ -54,7 +54,7 @@ bool Foam::beamContactModel::excluded
 }
 
 
-void Foam::beamContactModel::checkNew
+void Foam::beamToBeamContact::checkNew
 (
     const contactPair& p,
     const pointContact& k
@@ -81,7 +81,7 @@ void Foam::beamContactModel::checkNew
 }
 
 
-void Foam::beamContactModel::searchPoint
+void Foam::beamToBeamContact::searchPoint
 (
     const label bA,
     const label kA,
@@ -124,7 +124,7 @@ void Foam::beamContactModel::searchPoint
 }
 
 
-void Foam::beamContactModel::searchLine
+void Foam::beamToBeamContact::searchLine
 (
     const label bA,
     const label kA,
@@ -177,7 +177,7 @@ void Foam::beamContactModel::searchLine
 }
 
 
-void Foam::beamContactModel::search(DynamicList<contactPair>& found) const
+void Foam::beamToBeamContact::search(DynamicList<contactPair>& found) const
 {
     timer_.timeIncrement();
     // Broad phase: boxes of all segments of beams that may touch another

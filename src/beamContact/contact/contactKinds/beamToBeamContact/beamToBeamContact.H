@@ -9,75 +9,63 @@ License
     This file is part of beamContact, built on OpenFOAM, and is distributed
     under the GNU General Public License version 3 or later.
 Class
-    Foam::beamContactModel
+    Foam::beamToBeamContact
 
 Description
-    Point-to-point contact between the beams of a beamCollection: Hermite
-    centrelines, search, active set, constraint law, contributions to the
-    beamSystem, multipliers, pass-through detection and output.
+    The beam-to-beam kind of contact (contactKind, key pairs): point
+    contact of crossing beams, line contact of nearly parallel ones and
+    self-contact of a beam, over one list of tracked pairs (a pair keeps
+    its kind over the angle band of contactSettings): Hermite centrelines,
+    search, active set, constraint law, contributions to the beamSystem,
+    multipliers, pass-through detection and output.
 
-    Tracked pairs: every closest-point pair (s on beam A, u on beam B,
-    crossing at least minAngle) whose gap is below searchDistance. Each
-    keeps its closest points from iterate to iterate (Newton from the last
-    ones, so a sliding contact is followed), the normal of the last
-    converged step (its side: the gap is signed), its multiplier and
-    whether it is active.
+    Tracked pairs: every closest-point pair (s on beam A, u on beam B)
+    whose gap is below searchDistance. Each keeps its closest points from
+    iterate to iterate (Newton from the last ones, so a sliding contact is
+    followed), the normal of the last converged step (its side: the gap
+    is signed), its multiplier and whether it is active.
 
     Active set. With search everyStep, the search runs once after the
     first (predictor) Newton iteration of a step and adds the pairs that
-    the law makes active; the set is then fixed. When Newton has converged
-    the set is checked again: new pairs are added and active pairs that
-    the law no longer holds (a penalty contact that would pull) are
-    released; if the set changed, Newton continues from there. A contact is
-    never released on an iterate that is not converged, which is what made
-    plain re-detection chatter. With search everyIteration the search adds
-    new pairs before every assembly from the second iteration on (for
-    beams that move far within a step), with the same check at
-    convergence. A pair found by the search
-    (broad phase: contactSearch over the bounding boxes of all Hermite
-    segments grown by the radius and searchDistance/2; narrow phase:
-    pointContact::closestPoints from the segment midpoints) is new unless
-    a tracked pair of the same two beams has the same points (within 1e-6
-    of a cell length), so a contact found from several segment pairs, on a
-    cell face or on a segment end, is counted once.
+    the law makes active; the set is then fixed for the Newton solve. When
+    it has converged the set is checked again (updateActiveSet(true)): new
+    pairs are added and active pairs that the law no longer holds (a
+    penalty contact that would pull) are released; if the set changed,
+    the step makes another Newton solve (never released on an iterate not
+    converged: no chatter). With search everyIteration the search adds new
+    pairs before every assembly from the second iteration on. A pair found
+    by the search (broad phase: contactSearch over the bounding boxes of the
+    Hermite segments grown by the radius and searchDistance/2; narrow
+    phase: pointContact::closestPoints from the segment midpoints) is new
+    unless a tracked pair of the same beams has the same points (1e-6 L_C).
 
     Force on the cells: the node forces and couples of pointContact go to
-    the cells whose centres they are; those on an end node go to the end
-    cell with the moment (r_b - r_C) x F_i, linearised through the end
-    node's derivatives (beam::endNode).
+    the cells whose centres they are; those on an end node to the end cell
+    with the moment (r_b - r_C) x F_i (beam::endNode).
 
-    Pass-through: when a converged step leaves a tracked pair with its
-    centrelines on the other side of the normal of the last step, the
-    beams have passed through each other: the step fails. So does a step
-    in which a new contact was found already penetrating by more than the
-    smaller radius (the beams crossed within the step, before any search
-    could see them).
+    Pass-through: a converged step that leaves a tracked pair with its
+    centrelines on the other side of the normal of the last step, or in
+    which a new contact was found deeper than the smaller radius, fails.
 
 Usage
-    Optional sub-dictionary \c contact of constant/beamProperties: its
-    entries, their checks and the choice of contact kind by angle are
-    those of contactSettings (contactSettings.H).
-
-    Output: cell fields contactForce (N, the contact forces on the cell)
-    and contactGap (m, the smallest gap of the active contacts whose point
-    lies in the cell; searchDistance in cells without one); per converged
-    step postProcessing/<startTime>/contacts.dat (one row per active
-    contact) and contactSummary.dat; per written time
+    The entries of contact { ... } (contactSettings.H). Output: its rows
+    of contacts.dat (types point and line), its part of contactForce,
+    contactGap and the lineForce files, and per written time
     <time>/uniform/contactState (the tracked pairs, for restarts).
 
 SourceFiles
-    beamContactModel.C
-    beamContactModelForces.C
-    beamContactModelSearch.C
-    beamContactModelActiveSet.C
-    beamContactModelMultipliers.C
-    beamContactModelStencils.C
-    beamContactModelIO.C
+    beamToBeamContact.C
+    beamToBeamContactForces.C
+    beamToBeamContactSearch.C
+    beamToBeamContactActiveSet.C
+    beamToBeamContactMultipliers.C
+    beamToBeamContactStencils.C
+    beamToBeamContactIO.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef beamContactModel_H
-#define beamContactModel_H
+#ifndef beamToBeamContact_H
+#define beamToBeamContact_H
 
 #include "contactKind.H"
 #include "beamContactLaw.H"
@@ -87,8 +75,6 @@ SourceFiles
 #include "contactPair.H"
 #include "multiplierStencil.H"
 #include "multiplierStep.H"
-#include "OFstream.H"
-#include "Time.H"
 #include "clockTime.H"
 #include "lineContactIndex.H"
 
@@ -100,14 +86,13 @@ namespace Foam
 class contactTable;
 
 /*---------------------------------------------------------------------------*\
-                       Class beamContactModel Declaration
+                      Class beamToBeamContact Declaration
 \*---------------------------------------------------------------------------*/
 
-class beamContactModel
+class beamToBeamContact
 :
     public contactKind
 {
-
     //- A kernel node in the system: its cell, end (or -1), the derivatives
     //- of its position (Pw, Ppsi) and rotation (Qpsi) with respect to the
     //- cell's unknowns and the arm r_b - r_C of an end node (else 0)
@@ -320,7 +305,7 @@ public:
     // Constructors
 
         //- Construct from the contact dictionary
-        beamContactModel
+        beamToBeamContact
         (
             const dictionary& dict,
             const beamCollection& beams,

@@ -27,7 +27,7 @@ Description
 
     A kind is selected by the entry of the contact dictionary that asks
     for it (the key of its constructor table): \c pairs (required) for
-    beam-to-beam contact (point, line and self-contact, beamContactModel),
+    beam-to-beam contact (point, line and self-contact, beamToBeamContact),
     \c surfaces for contact with rigid surfaces (surfaceContact).
 
 Usage

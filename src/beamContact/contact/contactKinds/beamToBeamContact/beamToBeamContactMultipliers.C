@@ -31,7 +31,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "bitSet.H"
 
 // * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
@@ -47,7 +47,7 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::beamContactModel::activeByLaw
+bool Foam::beamToBeamContact::activeByLaw
 (
     const contactPair& p,
     const scalar g
@@ -64,7 +64,7 @@ bool Foam::beamContactModel::activeByLaw
 }
 
 
-bool Foam::beamContactModel::tooManyOff
+bool Foam::beamToBeamContact::tooManyOff
 (
     const labelUList& due,
     const labelUList& kind
@@ -80,7 +80,7 @@ bool Foam::beamContactModel::tooManyOff
 }
 
 
-bool Foam::beamContactModel::solveMultiplierStep
+bool Foam::beamToBeamContact::solveMultiplierStep
 (
     const bool switching,
     const beamSystem& system,
@@ -172,7 +172,7 @@ bool Foam::beamContactModel::solveMultiplierStep
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::updateMultipliersInside(const label iteration)
+void Foam::beamToBeamContact::updateMultipliersInside(const label iteration)
 {
     if (iteration < 3)
     {
@@ -197,7 +197,7 @@ void Foam::beamContactModel::updateMultipliersInside(const label iteration)
 }
 
 
-void Foam::beamContactModel::warnUpdates() const
+void Foam::beamToBeamContact::warnUpdates() const
 {
     // A converged step whose multipliers ran out of updates with a gap
     // still beyond the tolerance
@@ -227,8 +227,8 @@ void Foam::beamContactModel::warnUpdates() const
 }
 
 
-Foam::beamContactModel::nestedUpdate
-Foam::beamContactModel::updateMultipliersNested
+Foam::beamToBeamContact::nestedUpdate
+Foam::beamToBeamContact::updateMultipliersNested
 (
     beamLinearSolver& solver,
     const beamSystem& system,

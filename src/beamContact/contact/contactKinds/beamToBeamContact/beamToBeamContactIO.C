@@ -10,7 +10,7 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "uniformState.H"
 #include "postProcessingFile.H"
 #include "IOdictionary.H"
@@ -19,7 +19,7 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::writeRows
+void Foam::beamToBeamContact::writeRows
 (
     const Time& runTime,
     contactTable& rows
@@ -51,7 +51,7 @@ void Foam::beamContactModel::writeRows
 }
 
 
-void Foam::beamContactModel::write(const Time& runTime) const
+void Foam::beamToBeamContact::write(const Time& runTime) const
 {
     // Multipliers to the last digit whatever the writePrecision (where the
     // nested update stops within gapTolerance depends on them)
@@ -90,7 +90,7 @@ void Foam::beamContactModel::write(const Time& runTime) const
 }
 
 
-bool Foam::beamContactModel::readState(const Time& runTime)
+bool Foam::beamToBeamContact::readState(const Time& runTime)
 {
     IOobject io(uniformState::io(runTime, "contactState", true));
     if (!io.typeHeaderOk<IOdictionary>(true))

@@ -10,21 +10,21 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
 {
-    defineTypeNameAndDebug(beamContactModel, 0);
-    addToRunTimeSelectionTable(contactKind, beamContactModel, dictionary);
+    defineTypeNameAndDebug(beamToBeamContact, 0);
+    addToRunTimeSelectionTable(contactKind, beamToBeamContact, dictionary);
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::beamContactModel::beamContactModel
+Foam::beamToBeamContact::beamToBeamContact
 (
     const dictionary& dict,
     const beamCollection& beams,
@@ -54,7 +54,7 @@ Foam::beamContactModel::beamContactModel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::beamContactModel::nActive() const
+Foam::label Foam::beamToBeamContact::nActive() const
 {
     label n = 0;
     for (const contactPair& p : pairs_)

@@ -10,12 +10,12 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "rotationTools.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::beamContactModel::evaluatePair(const label i)
+void Foam::beamToBeamContact::evaluatePair(const label i)
 {
     contactPair& p = pairs_[i];
     scalar s = p.s, u = p.u;
@@ -60,7 +60,7 @@ void Foam::beamContactModel::evaluatePair(const label i)
 }
 
 
-void Foam::beamContactModel::node
+void Foam::beamToBeamContact::node
 (
     const label bi,
     const label j,
@@ -74,7 +74,7 @@ void Foam::beamContactModel::node
 }
 
 
-void Foam::beamContactModel::addPair
+void Foam::beamToBeamContact::addPair
 (
     const label i,
     beamSystem& system,
@@ -178,7 +178,7 @@ void Foam::beamContactModel::addPair
 }
 
 
-void Foam::beamContactModel::nodeMaps
+void Foam::beamToBeamContact::nodeMaps
 (
     const label i,
     FixedList<nodeMap, pointContact::maxNodes>& map
@@ -211,7 +211,7 @@ void Foam::beamContactModel::nodeMaps
 }
 
 
-Foam::label Foam::beamContactModel::nodeCell
+Foam::label Foam::beamToBeamContact::nodeCell
 (
     const contactPair& p,
     const pointContact& k,
@@ -231,7 +231,7 @@ Foam::label Foam::beamContactModel::nodeCell
 }
 
 
-Foam::label Foam::beamContactModel::nForcedNodes(const label i) const
+Foam::label Foam::beamToBeamContact::nForcedNodes(const label i) const
 {
     const pointContact& k = kernels_[i];
     return
@@ -239,7 +239,7 @@ Foam::label Foam::beamContactModel::nForcedNodes(const label i) const
 }
 
 
-Foam::label Foam::beamContactModel::cellOf
+Foam::label Foam::beamToBeamContact::cellOf
 (
     const label bi,
     const scalar s,
@@ -252,7 +252,7 @@ Foam::label Foam::beamContactModel::cellOf
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamContactModel::evaluate(const scalar)
+void Foam::beamToBeamContact::evaluate(const scalar)
 {
     if (!settings_.beamPairs())
     {
@@ -270,7 +270,7 @@ void Foam::beamContactModel::evaluate(const scalar)
 }
 
 
-void Foam::beamContactModel::addTo(beamSystem& system, const bool jac)
+void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
     forAll(pairs_, i)
     {
@@ -282,7 +282,7 @@ void Foam::beamContactModel::addTo(beamSystem& system, const bool jac)
 }
 
 
-void Foam::beamContactModel::sumCellValues
+void Foam::beamToBeamContact::sumCellValues
 (
     vectorField& force,
     scalarField& gap,

@@ -10,7 +10,7 @@ License
     under the GNU General Public License version 3 or later.
 \*---------------------------------------------------------------------------*/
 
-#include "beamContactModel.H"
+#include "beamToBeamContact.H"
 #include "contactSearch.H"
 #include "StringStream.H"
 #include "HashTable.H"
@@ -18,7 +18,7 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::beamContactModel::updateActiveSet(const bool release)
+bool Foam::beamToBeamContact::updateActiveSet(const bool release)
 {
     bool changed = false;
 
@@ -212,7 +212,7 @@ bool Foam::beamContactModel::updateActiveSet(const bool release)
 }
 
 
-Foam::string Foam::beamContactModel::passThrough(const scalar t) const
+Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
 {
     if (!newTooDeep_.empty())
     {
@@ -267,7 +267,7 @@ Foam::string Foam::beamContactModel::passThrough(const scalar t) const
 }
 
 
-void Foam::beamContactModel::storeState()
+void Foam::beamToBeamContact::storeState()
 {
     forAll(pairs_, i)
     {
@@ -285,7 +285,7 @@ void Foam::beamContactModel::storeState()
 }
 
 
-void Foam::beamContactModel::restoreState()
+void Foam::beamToBeamContact::restoreState()
 {
     pairs_ = stored_;
     newTooDeep_.clear();
