@@ -35,12 +35,17 @@ case = bc.prepare("pointContact/perpendicularBeams", "contactFormulation", [
     ("system/controlDict", "writeInterval", steps)])
 path = os.path.join(case, "constant", "beamProperties")
 text = open(path).read()
+assert "start       (0 1.1284e-2 -0.5);" in text
 text = text.replace("start       (0 1.1284e-2 -0.5);",
                     "start       (0 %.10g -0.5);" % y0)
-text = re.sub(r"pointToPoint\s*\{[^}]*\}",
-              "pointToPoint { minAngle 20; law linearPenalty; penalty 1e6; }"
-              "\n    lineToLine { maxAngle 10; law linearPenalty;"
-              " penalty 1e7; passes twoHalfPass; }", text)
+# the 0.5 mm overlap of the start is deliberate
+text, n = re.subn(r"pointToPoint\s*\{[^}]*\}",
+                  "pointToPoint { minAngle 20; law linearPenalty;"
+                  " penalty 1e6; }"
+                  "\n    lineToLine { maxAngle 10; law linearPenalty;"
+                  " penalty 1e7; passes twoHalfPass; }"
+                  "\n    allowInitialOverlap yes;", text)
+assert n == 1, "no pointToPoint entry in the tutorial"
 open(path, "w").write(text)
 
 # beam2's ends: the direction turns from z to x (rotation about y by phi)

@@ -36,9 +36,12 @@ contactCase()
     rm -rf "$dir/constant/polyMesh"
     sed -i "s/start       (0 1.1284e-2 -0.5);/start       $2;/; s/direction   (0 0 1);/direction   $3;/" \
         "$dir/constant/beamProperties"
+    # the states are penetrating on purpose: accept the overlap of the start
+    sed -i "/^ *pairs /a\\    allowInitialOverlap yes;" "$dir/constant/beamProperties"
     # an edit that matched nothing would check the unmoved beams: stop
     grep -qF "start       $2;" "$dir/constant/beamProperties" \
      && grep -qF "direction   $3;" "$dir/constant/beamProperties" \
+     && grep -qF "allowInitialOverlap yes;" "$dir/constant/beamProperties" \
      || { echo "FAIL  $1: the edit of beamProperties matched nothing (has the tutorial changed?)"; exit 1; }
     if [ "${4:-}" = free ]
     then
@@ -103,7 +106,7 @@ surfaceCase()
 import sys
 path, surface = sys.argv[1], sys.argv[2]
 text = open(path).read().rstrip()
-text += ("\ncontact { pairs none; surfaces { %s law quadraticPenalty;"
+text += ("\ncontact { pairs none; allowInitialOverlap yes; surfaces { %s law quadraticPenalty;"
          " penalty 1e9; regularisation 1e-3; } } }\n" % surface)
 open(path, "w").write(text)
 PYEOF

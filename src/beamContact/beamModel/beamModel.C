@@ -136,6 +136,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     thetaEndStored_(beams_.size()),
     contact_(),
     contactOutput_(),
+    penetrations_(),
     contactForce_(),
     contactGap_(),
     endsFile_()
@@ -154,6 +155,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         const dictionary& contactDict =
             dictionaryChecks::subDict(properties_, "contact");
         contact_ = contactKind::New(contactDict, beams_, mesh.time());
+        penetrations_.reset(new penetrationMonitor(contactDict));
         contactOutput_.reset
         (
             new contactOutput
@@ -232,15 +234,9 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     {
         checkPoints();
     }
-    // A restart continues with the tracked pairs as written (a search now
-    // would track pairs that the straight run finds only in the next step,
-    // from other starting points)
-    for (contactKind& k : contact_)
+    if (contact_.size())
     {
-        if (!k.readState(mesh.time()))
-        {
-            k.updateActiveSet(true);
-        }
+        startContact(properties_.subDict("contact"));
     }
     storeState();
 }

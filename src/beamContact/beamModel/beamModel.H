@@ -34,6 +34,7 @@ SourceFiles
 #include "beamSystem.H"
 #include "contactKind.H"
 #include "contactOutput.H"
+#include "penetrationMonitor.H"
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
@@ -49,6 +50,11 @@ namespace Foam
 
 class beamModel
 {
+    //- An overlap of the start beyond this fraction of the smaller radius
+    //- is an error (penalty laws; laws with multipliers: gapTolerance)
+    static constexpr scalar initialOverlapFraction = 0.01;
+
+
     // Private Data
 
         const fvMesh& mesh_;
@@ -79,6 +85,7 @@ class beamModel
         //- constant/beamProperties has no contact dictionary)
         PtrList<contactKind> contact_;
         autoPtr<contactOutput> contactOutput_;
+        autoPtr<penetrationMonitor> penetrations_;
         autoPtr<volVectorField> contactForce_;
         autoPtr<volScalarField> contactGap_;
 
@@ -123,6 +130,11 @@ class beamModel
             const beamSystem& system
         );
 
+        //- The contacts of the start: the tracked pairs of a restart, or a
+        //- search; an overlap beyond its tolerance is an error unless the
+        //- contact dictionary has allowInitialOverlap yes
+        void startContact(const dictionary& contactDict);
+
         //- End nodes, faces and contact kernels of the state at time t
         //- (an assembly of the residuals into a scratch system)
         void evaluate(const scalar t);
@@ -161,6 +173,9 @@ public:
 
         //- Number of active contacts of all kinds
         label nActiveContacts() const;
+
+        //- Print the largest contact penetration of the run
+        void reportContact() const;
 
         //- Residual and (if jac) Jacobian of all beams and contacts at
         //- time t into system

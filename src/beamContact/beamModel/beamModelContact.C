@@ -104,4 +104,54 @@ Foam::label Foam::beamModel::nActiveContacts() const
 }
 
 
+void Foam::beamModel::startContact(const dictionary& contactDict)
+{
+    // A restart continues with the tracked pairs as written (a search now
+    // would track pairs that the straight run finds only in the next step,
+    // from other starting points); a new start searches, and its contacts
+    // must not overlap (a start overlapping by more than the tolerance is
+    // a prestress, or beams placed through each other, that the user did
+    // not ask for)
+    const bool allow =
+        contactDict.getOrDefault<Switch>("allowInitialOverlap", false);
+    for (contactKind& k : contact_)
+    {
+        if (k.readState(mesh_.time()))
+        {
+            continue;
+        }
+        k.updateActiveSet(true);
+        const string overlap(k.initialOverlap(initialOverlapFraction));
+        if (overlap.empty())
+        {
+            continue;
+        }
+        if (!allow)
+        {
+            FatalIOErrorInFunction(contactDict)
+                << "In dictionary " << contactDict.name() << ": "
+                << overlap.c_str() << ", beyond the tolerance of the start"
+                << " (the law's gapTolerance, or " << 100*initialOverlapFraction
+                << " % of the smaller radius for a penalty law)." << nl
+                << "Move them apart (a distance of at least the sum of the"
+                << " radii between the centrelines, or the radius from a"
+                << " surface) or, for a deliberately prestressed assembly,"
+                << " set 'allowInitialOverlap yes;' in the contact"
+                << " dictionary" << nl << exit(FatalIOError);
+        }
+        Info<< "Initial overlap accepted (allowInitialOverlap yes): "
+            << overlap.c_str() << nl << endl;
+    }
+}
+
+
+void Foam::beamModel::reportContact() const
+{
+    if (penetrations_.valid())
+    {
+        penetrations_->report();
+    }
+}
+
+
 // ************************************************************************* //

@@ -159,6 +159,7 @@ void Foam::beamModel::writeStep()
     for (contactKind& k : contact_)
     {
         k.writeStep(mesh_.time());
+        k.recordPenetrations(*penetrations_, mesh_.time().value());
     }
 }
 

@@ -217,6 +217,7 @@ void Foam::loadStepControl::write()
 
 void Foam::loadStepControl::printTimes() const
 {
+    model_.reportContact();
     const label precision = Info().precision(3);
     Info<< "Wall-clock time: assembly " << newton_.assemblyTime() << " s";
     if (model_.contact().size())

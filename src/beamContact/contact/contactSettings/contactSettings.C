@@ -271,7 +271,8 @@ Foam::contactSettings::contactSettings
         dict,
         {
             "pairs", "self", "selfExclusion", "searchDistance", "search",
-            "pointToPoint", "lineToLine", "surfaces"
+            "pointToPoint", "lineToLine", "surfaces", "penetrationWarning",
+            "allowInitialOverlap"
         }
     );
     readSelf(dict, beams, readPairs(dict, beams) && !dict.found("surfaces"));

@@ -51,6 +51,15 @@ Usage
         pointToPoint   | point contact (below)           | one of   |
         lineToLine     | line contact (\c lineToLine     | the two  |
                        | below)                          | (with pairs) |
+        penetrationWarning | fraction of the smaller radius | no  | 0.1
+                       | from which a penetration is     |          |
+                       | warned of, once per pair        |          |
+                       | (penetrationMonitor.H)          |          |
+        allowInitialOverlap | accept contacts that overlap | no     | no
+                       | at the start by more than the   |          |
+                       | law's gapTolerance or 1 % of    |          |
+                       | the smaller radius (else an     |          |
+                       | error): a prestressed assembly  |          |
         surfaces       | rigid surfaces, one             | no       |
                        | sub-dictionary each             |          |
                        | (rigidSurface.H)                |          |

@@ -59,6 +59,7 @@ SourceFiles
     beamToBeamContactSearch.C
     beamToBeamContactActiveSet.C
     beamToBeamContactMultipliers.C
+    beamToBeamContactChecks.C
     beamToBeamContactStencils.C
     beamToBeamContactIO.C
 
@@ -295,6 +296,14 @@ class beamToBeamContact
         //- Cell of beam bi at s (global numbering) and xi
         label cellOf(const label bi, const scalar s, scalar& xi) const;
 
+        //- The smaller radius of the beams of pair p
+        scalar smallerRadius(const contactPair& p) const;
+
+        //- "beams A and B" (or "beam A (self-contact)"), and the cells of
+        //- the points of pair p, for messages
+        string pairName(const contactPair& p) const;
+        string cells(const contactPair& p) const;
+
 
 public:
 
@@ -386,6 +395,14 @@ public:
         void write(const Time& runTime) const;
 
         bool readState(const Time& runTime);
+
+        void recordPenetrations
+        (
+            penetrationMonitor& monitor,
+            const scalar t
+        ) const;
+
+        string initialOverlap(const scalar fraction) const;
 };
 
 

@@ -212,61 +212,6 @@ bool Foam::beamToBeamContact::updateActiveSet(const bool release)
 }
 
 
-Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
-{
-    if (!newTooDeep_.empty())
-    {
-        return newTooDeep_ + " (time " + Foam::name(t) + ")";
-    }
-    OStringStream os;
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        if (p.valid && kernels_[i].sigma < 0)
-        {
-            scalar xiA, xiB;
-            const beam& A = beams_[p.beamA];
-            const beam& B = beams_[p.beamB];
-            os  << (p.line ? "Line" : "Point") << " contact pass-through"
-                << " at time " << t << ": beams "
-                << A.name() << " (cell " << curves_[p.beamA].cell(p.s, xiA)
-                << ") and " << B.name() << " (cell "
-                << curves_[p.beamB].cell(p.u, xiB) << ") have passed"
-                << " through each other (centre distance "
-                << kernels_[i].dist << " m, on the other side of the last"
-                << " converged normal). Increase the penalty, use the"
-                << " augmented Lagrangian law or take smaller steps.";
-            return os.str();
-        }
-    }
-
-    // A penetration beyond the smaller radius puts one centreline inside
-    // the other beam: no longer a contact state
-    forAll(pairs_, i)
-    {
-        const contactPair& p = pairs_[i];
-        const scalar R = min
-        (
-            beams_[p.beamA].section().radius(),
-            beams_[p.beamB].section().radius()
-        );
-        if (p.active && p.valid && kernels_[i].gap < -R)
-        {
-            scalar xi;
-            os  << "Contact penetration beyond the radius (pass-through) at"
-                << " time " << t << ": beams " << beams_[p.beamA].name()
-                << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
-                << beams_[p.beamB].name() << " overlap by "
-                << -kernels_[i].gap << " m, more than the radius " << R
-                << " m. Increase the penalty, use the augmented Lagrangian"
-                << " law or take smaller steps.";
-            return os.str();
-        }
-    }
-    return string();
-}
-
-
 void Foam::beamToBeamContact::storeState()
 {
     forAll(pairs_, i)

@@ -60,11 +60,7 @@ void Foam::beamToBeamContact::checkNew
     const pointContact& k
 )
 {
-    const scalar R = min
-    (
-        beams_[p.beamA].section().radius(),
-        beams_[p.beamB].section().radius()
-    );
+    const scalar R = smallerRadius(p);
     if (p.valid && k.gap < -R && newTooDeep_.empty())
     {
         scalar xi;

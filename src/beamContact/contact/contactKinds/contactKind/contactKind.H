@@ -56,6 +56,7 @@ namespace Foam
 {
 
 class contactTable;
+class penetrationMonitor;
 
 /*---------------------------------------------------------------------------*\
                          Class contactKind Declaration
@@ -210,6 +211,24 @@ public:
 
         //- Read the state of a restart, if written; true if read
         virtual bool readState(const Time& runTime) = 0;
+
+
+        // Checks
+
+            //- Record the penetrations of the active contacts of the
+            //- converged state at time t
+            virtual void recordPenetrations
+            (
+                penetrationMonitor& monitor,
+                const scalar t
+            ) const = 0;
+
+            //- The deepest overlap of the tracked contacts of the start
+            //- beyond their tolerance (the gapTolerance of a law with
+            //- multipliers, else fraction of the smaller radius), naming
+            //- the beams (or the beam and the surface), the cells and the
+            //- depth; empty if none
+            virtual string initialOverlap(const scalar fraction) const = 0;
 };
 
 

@@ -264,26 +264,6 @@ bool Foam::surfaceContact::updateActiveSet(const bool release)
 }
 
 
-Foam::string Foam::surfaceContact::passThrough(const scalar t) const
-{
-    for (const pair& p : pairs_)
-    {
-        if (p.valid && p.nearest.distance < 0)
-        {
-            OStringStream os;
-            os  << "Contact pass-through at time " << t << ": cell "
-                << p.cell << " of beam " << beams_[p.beam].name()
-                << " has crossed surface " << surfaces_[p.surface].name()
-                << " (its centreline is " << -p.nearest.distance
-                << " m beyond it). Take smaller steps (deltaT, or"
-                << " adjustTimeStep) or a larger penalty";
-            return os.str();
-        }
-    }
-    return string();
-}
-
-
 void Foam::surfaceContact::storeState()
 {
     for (pair& p : pairs_)

@@ -57,6 +57,7 @@ Usage
 SourceFiles
     surfaceContact.C
     surfaceContactMultipliers.C
+    surfaceContactChecks.C
     surfaceContactIO.C
 
 \*---------------------------------------------------------------------------*/
@@ -258,6 +259,14 @@ public:
         void write(const Time& runTime) const;
 
         bool readState(const Time& runTime);
+
+        void recordPenetrations
+        (
+            penetrationMonitor& monitor,
+            const scalar t
+        ) const;
+
+        string initialOverlap(const scalar fraction) const;
 };
 
 

@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "beamToBeamContact.H"
+#include "penetrationMonitor.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::beamToBeamContact::smallerRadius
+(
+    const contactPair& p
+) const
+{
+    return min
+    (
+        beams_[p.beamA].section().radius(),
+        beams_[p.beamB].section().radius()
+    );
+}
+
+
+Foam::string Foam::beamToBeamContact::pairName(const contactPair& p) const
+{
+    return
+        p.beamA == p.beamB
+      ? "beam " + beams_[p.beamA].name() + " (self-contact)"
+      : "beams " + beams_[p.beamA].name() + " and " + beams_[p.beamB].name();
+}
+
+
+Foam::string Foam::beamToBeamContact::cells(const contactPair& p) const
+{
+    scalar xi;
+    return
+        "cell " + Foam::name(curves_[p.beamA].cell(p.s, xi)) + " of "
+      + beams_[p.beamA].name() + ", cell "
+      + Foam::name(curves_[p.beamB].cell(p.u, xi)) + " of "
+      + beams_[p.beamB].name();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
+{
+    if (!newTooDeep_.empty())
+    {
+        return newTooDeep_ + " (time " + Foam::name(t) + ")";
+    }
+    OStringStream os;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        if (p.valid && kernels_[i].sigma < 0)
+        {
+            scalar xiA, xiB;
+            const beam& A = beams_[p.beamA];
+            const beam& B = beams_[p.beamB];
+            os  << (p.line ? "Line" : "Point") << " contact pass-through"
+                << " at time " << t << ": beams "
+                << A.name() << " (cell " << curves_[p.beamA].cell(p.s, xiA)
+                << ") and " << B.name() << " (cell "
+                << curves_[p.beamB].cell(p.u, xiB) << ") have passed"
+                << " through each other (centre distance "
+                << kernels_[i].dist << " m, on the other side of the last"
+                << " converged normal). Increase the penalty, use the"
+                << " augmented Lagrangian law or take smaller steps.";
+            return os.str();
+        }
+    }
+
+    // A penetration beyond the smaller radius puts one centreline inside
+    // the other beam: no longer a contact state
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const scalar R = smallerRadius(p);
+        if (p.active && p.valid && kernels_[i].gap < -R)
+        {
+            scalar xi;
+            os  << "Contact penetration beyond the radius (pass-through) at"
+                << " time " << t << ": beams " << beams_[p.beamA].name()
+                << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
+                << beams_[p.beamB].name() << " overlap by "
+                << -kernels_[i].gap << " m, more than the radius " << R
+                << " m. Increase the penalty, use the augmented Lagrangian"
+                << " law or take smaller steps.";
+            return os.str();
+        }
+    }
+    return string();
+}
+
+
+void Foam::beamToBeamContact::recordPenetrations
+(
+    penetrationMonitor& monitor,
+    const scalar t
+) const
+{
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        if (p.active && p.valid)
+        {
+            monitor.record
+            (
+                t, pairName(p), cells(p), kernels_[i].gap, smallerRadius(p)
+            );
+        }
+    }
+}
+
+
+Foam::string Foam::beamToBeamContact::initialOverlap
+(
+    const scalar fraction
+) const
+{
+    // The deepest of the tracked contacts beyond its tolerance: the gap
+    // tolerance of a law with multipliers, else the fraction of the
+    // smaller radius
+    label worst = -1;
+    scalar worstDepth = 0;
+    forAll(pairs_, i)
+    {
+        const contactPair& p = pairs_[i];
+        const beamContactLaw& L = law(p);
+        const scalar tol =
+            L.multipliers() ? L.gapTolerance() : fraction*smallerRadius(p);
+        const scalar depth = -kernels_[i].gap;
+        if (p.valid && depth > tol && depth > worstDepth)
+        {
+            worst = i;
+            worstDepth = depth;
+        }
+    }
+    if (worst < 0)
+    {
+        return string();
+    }
+    const contactPair& p = pairs_[worst];
+    OStringStream os;
+    os  << pairName(p).c_str() << " overlap at the start (" << cells(p).c_str()
+        << ") by " << worstDepth << " m (the smaller radius is "
+        << smallerRadius(p) << " m)";
+    return os.str();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "surfaceContact.H"
+#include "penetrationMonitor.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::string Foam::surfaceContact::passThrough(const scalar t) const
+{
+    for (const pair& p : pairs_)
+    {
+        if (p.valid && p.nearest.distance < 0)
+        {
+            OStringStream os;
+            os  << "Contact pass-through at time " << t << ": cell "
+                << p.cell << " of beam " << beams_[p.beam].name()
+                << " has crossed surface " << surfaces_[p.surface].name()
+                << " (its centreline is " << -p.nearest.distance
+                << " m beyond it). Take smaller steps (deltaT, or"
+                << " adjustTimeStep) or a larger penalty";
+            return os.str();
+        }
+    }
+    return string();
+}
+
+
+void Foam::surfaceContact::recordPenetrations
+(
+    penetrationMonitor& monitor,
+    const scalar t
+) const
+{
+    for (const pair& p : pairs_)
+    {
+        if (p.active && p.valid)
+        {
+            const beam& b = beams_[p.beam];
+            monitor.record
+            (
+                t,
+                "beam " + b.name() + " and surface "
+              + surfaces_[p.surface].name(),
+                "cell " + Foam::name(p.cell) + " of " + b.name(),
+                p.gap,
+                b.section().radius()
+            );
+        }
+    }
+}
+
+
+Foam::string Foam::surfaceContact::initialOverlap(const scalar fraction) const
+{
+    const pair* worst = nullptr;
+    scalar worstDepth = 0;
+    for (const pair& p : pairs_)
+    {
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        const scalar tol =
+            L.multipliers()
+          ? L.gapTolerance()
+          : fraction*beams_[p.beam].section().radius();
+        if (p.valid && -p.gap > tol && -p.gap > worstDepth)
+        {
+            worst = &p;
+            worstDepth = -p.gap;
+        }
+    }
+    if (!worst)
+    {
+        return string();
+    }
+    const beam& b = beams_[worst->beam];
+    OStringStream os;
+    os  << "beam " << b.name() << " and surface "
+        << surfaces_[worst->surface].name() << " overlap at the start (cell "
+        << worst->cell << " of " << b.name() << ") by " << worstDepth
+        << " m (its radius is " << b.section().radius() << " m)";
+    return os.str();
+}
+
+
+// ************************************************************************* //

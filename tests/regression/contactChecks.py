@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""Contact that never gives a wrong answer silently (issue 18): the
+overlap of the start and deep penetrations. Cases from the perpendicular
+beams (tutorials/pointContact/perpendicularBeams: R = 5.642 mm, beam2
+pushed down onto beam1 by 0.12 m in 60 steps, linear penalty 1e8 N/m) and
+a beam on a plane.
+
+- beam2 started 9 mm into beam1 (more than its radius): beamContactFoam
+  stops before the first step (exit 1, FOAM FATAL IO ERROR, no time
+  written) naming both beams, their cells, the overlap 0.009 m and the
+  keyword allowInitialOverlap; with 'allowInitialOverlap yes;' it runs
+  and its log says that the overlap was accepted. A start 0.01 mm into
+  beam1 (0.18 % of the radius, below the 1 % tolerance) runs.
+- a beam started 5 mm into a plane: the same stop, naming the beam and
+  the surface.
+- the point penalty in the wrong units (1e3 instead of 1e8 N/m): the run
+  is warned of once ('Contact penetration ... beams beam1 and beam2',
+  exactly one warning for the pair), and the end of the log gives the
+  largest penetration of the run, equal to the largest -minGap of
+  contactSummary.dat to 1e-9 relative; the shipped penalty 1e8 gives no
+  warning."""
+
+import os
+import re
+import subprocess
+import sys
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+import beamcase as bc
+
+check = bc.Check("contactChecks")
+TUTORIAL = "pointContact/perpendicularBeams"
+START = "start       (0 1.1284e-2 -0.5);"
+
+
+def solve(case):
+    """beamMesh, then beamContactFoam: its exit status and log."""
+    bc.run(case, apps=("beamMesh",))
+    log = os.path.join(case, "log.beamContactFoam")
+    with open(log, "w") as f:
+        rc = subprocess.call(["beamContactFoam", "-case", case], stdout=f,
+                             stderr=subprocess.STDOUT)
+    return rc, open(log).read()
+
+
+def perpendicular(name, y=None, extra="", penalty=None, endTime=None):
+    entries = []
+    if endTime:
+        entries.append(("system/controlDict", "endTime", endTime))
+    case = bc.prepare(TUTORIAL, name, entries)
+    path = os.path.join(case, "constant", "beamProperties")
+    text = open(path).read()
+    assert START in text, "the tutorial's beam2 start changed"
+    if y is not None:
+        text = text.replace(START, "start       (0 %.10g -0.5);" % y)
+    if penalty is not None:
+        text, n = re.subn(r"(pointToPoint\s*\{[^}]*penalty\s+)[^;]*;",
+                          r"\g<1>%s;" % penalty, text)
+        assert n == 1, "no point penalty in the tutorial"
+    if extra:
+        text, n = re.subn(r"(\n\s*pairs [^\n]*\n)", r"\g<1>    %s\n" % extra,
+                          text, count=1)
+        assert n == 1, "no pairs entry in the tutorial"
+    open(path, "w").write(text)
+    return case
+
+
+def written(case):
+    return [t for t in bc.times(case) if float(t) > 0]
+
+
+# 1. The overlap of the start
+R = 5.642e-3
+case = perpendicular("overlapStart", y=2*R - 9e-3, endTime=0.1)
+rc, log = solve(case)
+named = all(s in log for s in ("beam1", "beam2", "cell", "0.009",
+                               "allowInitialOverlap", "FOAM FATAL IO ERROR"))
+check(rc == 1 and named and not written(case),
+      "beam2 started 9 mm into beam1: exit %d, message names the beams,"
+      " cells, overlap and allowInitialOverlap: %s, times written %s"
+      % (rc, named, written(case)))
+m = re.search(r"(beams beam1 and beam2 overlap at the start[^\n]*)", log)
+print("      message: %s" % (m.group(1) if m else "(none)"))
+
+case = perpendicular("overlapAccepted", y=2*R - 9e-3,
+                     extra="allowInitialOverlap yes;", endTime=0.1)
+rc, log = solve(case)
+check(rc == 0 and "Initial overlap accepted" in log,
+      "the same with allowInitialOverlap yes: exit %d, log says it was"
+      " accepted: %s" % (rc, "Initial overlap accepted" in log))
+
+case = perpendicular("overlapSmall", y=2*R - 1e-5, endTime=0.1)
+rc, log = solve(case)
+check(rc == 0 and "overlap at the start" not in log,
+      "beam2 started 0.01 mm into beam1 (0.18 %% of R, tolerance 1 %%):"
+      " exit %d" % rc)
+
+# 2. A beam started 5 mm into a plane
+case = bc.prepare("beams/simplySupported", "overlapSurface",
+                  [("system/controlDict", "endTime", 1)])
+path = os.path.join(case, "constant", "beamProperties")
+text = open(path).read().rstrip()
+text = text[:text.rfind("//")] if text.endswith("//") else text
+text += ("\ncontact { pairs none; surfaces { floor { type plane;"
+         " point (0 -0.045 0); normal (0 1 0); law linearPenalty;"
+         " penalty 1e6; } } }\n")
+open(path, "w").write(text)
+rc, log = solve(case)
+named = all(s in log for s in ("beam beam", "surface floor", "0.005",
+                               "allowInitialOverlap"))
+check(rc == 1 and named and not written(case),
+      "a beam of radius 0.05 m started 5 mm into a plane: exit %d, names"
+      " the beam, the surface, the overlap: %s" % (rc, named))
+
+# 3. Deep penetrations
+case = perpendicular("penaltyUnits", penalty="1e3")
+rc, log = solve(case)
+warnings = re.findall(r"Contact penetration at time ([^:]*): beams beam1 and"
+                      r" beam2 \([^)]*\) penetrate by ([^ ]*) m", log)
+m = re.search(r"Largest contact penetration of the run: ([^ ]*) m", log)
+summary = bc.table(case, "contactSummary.dat")
+deepest = max(-g for g in summary["minGap"])
+largest = float(m.group(1)) if m else float("nan")
+check(len(warnings) == 1,
+      "point penalty 1e3 N/m (wrong units): %d warning(s) for the pair"
+      " (exactly 1), at time %s, depth %s m (exit %d)"
+      % (len(warnings), warnings[0][0] if warnings else "-",
+         warnings[0][1] if warnings else "-", rc))
+check(m is not None and abs(largest - deepest) <= 1e-9*deepest,
+      "largest penetration of the run %.6g m = the largest -minGap of"
+      " contactSummary.dat %.6g m (1e-9 relative), %.0f %% of R"
+      % (largest, deepest, 100*deepest/R))
+
+case = perpendicular("penaltyShipped", endTime=1)
+rc, log = solve(case)
+check(rc == 0 and "Contact penetration at time" not in log
+      and "Largest contact penetration of the run" in log,
+      "the shipped penalty 1e8 N/m: exit %d, no warning, the largest"
+      " penetration printed" % rc)
+
+check.done()
