@@ -30,10 +30,12 @@ Foam::scalar Foam::beamToBeamContact::smallerRadius
 
 Foam::string Foam::beamToBeamContact::pairName(const contactPair& p) const
 {
+    // (the two half passes of a line contact are one pair)
+    const label a = min(p.beamA, p.beamB), b = max(p.beamA, p.beamB);
     return
-        p.beamA == p.beamB
-      ? "beam " + beams_[p.beamA].name() + " (self-contact)"
-      : "beams " + beams_[p.beamA].name() + " and " + beams_[p.beamB].name();
+        a == b
+      ? "beam " + beams_[a].name() + " (self-contact)"
+      : "beams " + beams_[a].name() + " and " + beams_[b].name();
 }
 
 
