@@ -227,11 +227,17 @@ class Check:
     def __init__(self, name):
         self.name = name
         self.failed = 0
+        self.checked = 0
 
     def __call__(self, ok, message):
         print("%s  %s" % ("ok  " if ok else "FAIL", message))
+        self.checked += 1
         if not ok:
             self.failed += 1
 
     def done(self):
-        sys.exit(1 if self.failed else 0)
+        """Exit 1 if a check failed or none was made (a test whose checks
+        never ran has verified nothing)."""
+        if not self.checked:
+            print("FAIL  %s: no check was made" % self.name)
+        sys.exit(1 if self.failed or not self.checked else 0)

@@ -36,42 +36,26 @@ Foam::penetrationMonitor::penetrationMonitor(const dictionary& contactDict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::penetrationMonitor::record
+void Foam::penetrationMonitor::warning
 (
     const scalar t,
     const string& pair,
     const string& where,
-    const scalar g,
+    const scalar depth,
     const scalar R
-)
+) const
 {
-    const scalar depth = -g;
-    if (depth <= 0)
-    {
-        return;
-    }
-    if (depth > largest_)
-    {
-        largest_ = depth;
-        largestFraction_ = depth/R;
-        largestWhere_ = pair + ", " + where;
-        largestTime_ = t;
-    }
-    if (depth > fraction_*R && !warned_.found(pair))
-    {
-        warned_.insert(pair);
-        WarningInFunction
-            << "Contact penetration at time " << t << ": " << pair.c_str()
-            << " (" << where.c_str() << ") penetrate by " << depth
-            << " m, " << 100*depth/R << " % of the smaller radius " << R
-            << " m (warned from " << 100*fraction_ << " %, entry"
-            << " penetrationWarning of the contact dictionary)." << nl
-            << "    Is the penalty in the right units (point contact N/m,"
-            << " line and surface contact N/m^2)? It would have to be about "
-            << depth/(fraction_*R) << " times larger to keep this contact"
-            << " below " << 100*fraction_ << " %. (Warned once per pair.)"
-            << endl;
-    }
+    WarningInFunction
+        << "Contact penetration at time " << t << ": " << pair.c_str()
+        << " (" << where.c_str() << ") penetrate by " << depth
+        << " m, " << 100*depth/R << " % of the smaller radius " << R
+        << " m (warned from " << 100*fraction_ << " %, entry"
+        << " penetrationWarning of the contact dictionary)." << nl
+        << "    Is the penalty in the right units (point contact N/m,"
+        << " line and surface contact N/m^2)? It would have to be about "
+        << depth/(fraction_*R) << " times larger to keep this contact"
+        << " below " << 100*fraction_ << " %. (Warned once per pair.)"
+        << endl;
 }
 
 

@@ -57,8 +57,8 @@ class penetrationMonitor
         //- Warn from this fraction of the smaller radius
         scalar fraction_;
 
-        //- The pairs warned of
-        wordHashSet warned_;
+        //- The pairs warned of (their keys)
+        labelHashSet warned_;
 
         //- The largest penetration of the run (m), its fraction of the
         //- smaller radius, where and when
@@ -66,6 +66,19 @@ class penetrationMonitor
         scalar largestFraction_;
         string largestWhere_;
         scalar largestTime_;
+
+
+    // Private Member Functions
+
+        //- Warn of the penetration of a pair
+        void warning
+        (
+            const scalar t,
+            const string& pair,
+            const string& where,
+            const scalar depth,
+            const scalar R
+        ) const;
 
 
 public:
@@ -78,17 +91,41 @@ public:
 
     // Member Functions
 
-        //- A contact of pair (e.g. "beams beam1 and beam2") at time t, at
-        //- where (e.g. "cell 3 of beam1"), with gap g (< 0 penetrating) and
-        //- the smaller radius R
+        //- A contact of the pair of key (unique over the kinds) at time
+        //- t, with gap g (< 0 penetrating) and the smaller radius R;
+        //- names(pair, where) gives the pair ("beams beam1 and beam2")
+        //- and where it is ("cell 3 of beam1"), called only when needed
+        template<class Names>
         void record
         (
             const scalar t,
-            const string& pair,
-            const string& where,
+            const label key,
             const scalar g,
-            const scalar R
-        );
+            const scalar R,
+            const Names& names
+        )
+        {
+            const scalar depth = -g;
+            const bool larger = depth > largest_;
+            const bool warn = depth > fraction_*R && !warned_.found(key);
+            if (depth > 0 && (larger || warn))
+            {
+                string pair, where;
+                names(pair, where);
+                if (larger)
+                {
+                    largest_ = depth;
+                    largestFraction_ = depth/R;
+                    largestWhere_ = pair + ", " + where;
+                    largestTime_ = t;
+                }
+                if (warn)
+                {
+                    warned_.insert(key);
+                    warning(t, pair, where, depth, R);
+                }
+            }
+        }
 
         //- The largest penetration of the run so far (m; 0 if none)
         scalar largest() const

@@ -114,9 +114,18 @@ void Foam::beamToBeamContact::recordPenetrations
         const contactPair& p = pairs_[i];
         if (p.active && p.valid)
         {
+            const label n = beams_.size();
             monitor.record
             (
-                t, pairName(p), cells(p), kernels_[i].gap, smallerRadius(p)
+                t,
+                min(p.beamA, p.beamB)*n + max(p.beamA, p.beamB),
+                kernels_[i].gap,
+                smallerRadius(p),
+                [&](string& pair, string& where)
+                {
+                    pair = pairName(p);
+                    where = cells(p);
+                }
             );
         }
     }

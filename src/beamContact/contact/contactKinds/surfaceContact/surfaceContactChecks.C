@@ -45,15 +45,22 @@ void Foam::surfaceContact::recordPenetrations
     {
         if (p.active && p.valid)
         {
+            // (keys after those of the beam pairs)
+            const label n = beams_.size();
             const beam& b = beams_[p.beam];
             monitor.record
             (
                 t,
-                "beam " + b.name() + " and surface "
-              + surfaces_[p.surface].name(),
-                "cell " + Foam::name(p.cell) + " of " + b.name(),
+                n*n + p.surface*n + p.beam,
                 p.gap,
-                b.section().radius()
+                b.section().radius(),
+                [&](string& pair, string& where)
+                {
+                    pair =
+                        "beam " + b.name() + " and surface "
+                      + surfaces_[p.surface].name();
+                    where = "cell " + Foam::name(p.cell) + " of " + b.name();
+                }
             );
         }
     }
