@@ -34,6 +34,7 @@ Foam::beamToBeamContact::beamToBeamContact
     beams_(beams),
     settings_(dict, beams),
     curves_(beams.size()),
+    storedCurves_(beams.size()),
     pairs_(),
     kernels_(),
     stored_(),
@@ -48,6 +49,7 @@ Foam::beamToBeamContact::beamToBeamContact
     forAll(beams_, bi)
     {
         curves_.set(bi, new hermiteCentreline(beams_[bi]));
+        storedCurves_.set(bi, new hermiteCentreline(curves_[bi]));
     }
 }
 

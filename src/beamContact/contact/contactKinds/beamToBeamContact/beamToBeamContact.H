@@ -60,6 +60,7 @@ SourceFiles
     beamToBeamContactActiveSet.C
     beamToBeamContactMultipliers.C
     beamToBeamContactChecks.C
+    beamToBeamContactSweep.C
     beamToBeamContactStencils.C
     beamToBeamContactIO.C
 
@@ -118,6 +119,9 @@ class beamToBeamContact
 
         //- Current centrelines
         PtrList<hermiteCentreline> curves_;
+
+        //- Centrelines of the last converged step (the sweep of a step)
+        PtrList<hermiteCentreline> storedCurves_;
 
         //- Tracked pairs and their kernels of the last evaluation
         DynamicList<contactPair> pairs_;
@@ -298,6 +302,11 @@ class beamToBeamContact
 
         //- The smaller radius of the beams of pair p
         scalar smallerRadius(const contactPair& p) const;
+
+        //- Empty, or the message of two crossing beams that passed through
+        //- each other within the step, from the last converged centrelines
+        //- to the current ones, where no tracked contact was
+        string sweptPassThrough(const scalar t) const;
 
         //- "beams A and B" (or "beam A (self-contact)"), and the cells of
         //- the points of pair p, for messages

@@ -223,6 +223,10 @@ void Foam::beamToBeamContact::storeState()
         pairs_[i].switched = false;
     }
     stored_ = pairs_;
+    forAll(curves_, bi)
+    {
+        storedCurves_[bi] = curves_[bi];
+    }
     newTooDeep_.clear();
     stepUpdates_ = updates_;
     updates_ = 0;

@@ -58,6 +58,11 @@ Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
     {
         return newTooDeep_ + " (time " + Foam::name(t) + ")";
     }
+    const string swept(sweptPassThrough(t));
+    if (!swept.empty())
+    {
+        return swept;
+    }
     OStringStream os;
     forAll(pairs_, i)
     {

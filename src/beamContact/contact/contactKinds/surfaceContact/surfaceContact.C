@@ -49,7 +49,10 @@ Foam::surfaceContact::surfaceContact
     stepUpdates_(0),
     forcesFile_(),
     timer_(),
-    searchTime_(0)
+    searchTime_(0),
+    storedX_(),
+    storedTime_(runTime.value()),
+    newTooDeep_()
 {
     const dictionary& dict =
         dictionaryChecks::subDict(contactDict, "surfaces");
@@ -141,6 +144,21 @@ bool Foam::surfaceContact::search()
                 {
                     pairs_.append(p);
                     found = true;
+                    if (p.nearest.distance < 0 && newTooDeep_.empty())
+                    {
+                        // Found with its centreline beyond the surface:
+                        // it crossed within the step, unseen
+                        OStringStream os;
+                        os  << "A new contact of cell " << c << " of beam "
+                            << b.name() << " with surface "
+                            << surfaces_[si].name() << " was found with its"
+                            << " centreline " << -p.nearest.distance
+                            << " m beyond the surface: it has crossed it"
+                            << " within the step (pass-through) before the"
+                            << " search saw it. Take smaller steps or a"
+                            << " larger searchDistance";
+                        newTooDeep_ = os.str();
+                    }
                 }
             }
         }
@@ -277,6 +295,18 @@ void Foam::surfaceContact::storeState()
     stored_ = pairs_;
     stepUpdates_ = updates_;
     updates_ = 0;
+    newTooDeep_.clear();
+
+    // The cell centres and the time of the step, for the sweep of the next
+    storedX_.setSize(beams_.nCells());
+    for (const beam& b : beams_)
+    {
+        for (label c = 0; c < b.nCells(); ++c)
+        {
+            storedX_[b.start() + c] = b.r0()[c] + b.w()[c];
+        }
+    }
+    storedTime_ = time_;
 }
 
 
@@ -284,6 +314,7 @@ void Foam::surfaceContact::restoreState()
 {
     pairs_ = stored_;
     updates_ = 0;
+    newTooDeep_.clear();
 }
 
 

@@ -165,6 +165,15 @@ private:
         clockTime timer_;
         scalar searchTime_;
 
+        //- Cell centres (global numbering) and time of the last converged
+        //- step
+        vectorField storedX_;
+        scalar storedTime_;
+
+        //- Message of a new contact found beyond its surface in the
+        //- current step (empty if none)
+        string newTooDeep_;
+
 
     // Private Member Functions
 
@@ -177,6 +186,11 @@ private:
 
         //- Set the force of an active pair from its law
         void setForce(pair& p) const;
+
+        //- Empty, or the message of a cell centre that crossed a surface
+        //- within the step where no pair was tracked (from the beams' side
+        //- at the last converged step to the other side now)
+        string sweptPassThrough(const scalar t) const;
 
 
 public:

@@ -13,10 +13,16 @@ License
 #include "surfaceContact.H"
 #include "penetrationMonitor.H"
 
+#include <vector>
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::string Foam::surfaceContact::passThrough(const scalar t) const
 {
+    if (!newTooDeep_.empty())
+    {
+        return newTooDeep_ + " (time " + Foam::name(t) + ")";
+    }
     for (const pair& p : pairs_)
     {
         if (p.valid && p.nearest.distance < 0)
@@ -29,6 +35,65 @@ Foam::string Foam::surfaceContact::passThrough(const scalar t) const
                 << " m beyond it). Take smaller steps (deltaT, or"
                 << " adjustTimeStep) or a larger penalty";
             return os.str();
+        }
+    }
+    return sweptPassThrough(t);
+}
+
+
+Foam::string Foam::surfaceContact::sweptPassThrough(const scalar t) const
+{
+    const std::size_t nCells = beams_.nCells();
+    std::vector<char> tracked(surfaces_.size()*nCells, 0);
+    for (const pair& p : pairs_)
+    {
+        tracked[p.surface*nCells + beams_[p.beam].start() + p.cell] = 1;
+    }
+    forAll(surfaces_, si)
+    {
+        const rigidSurface& S = surfaces_[si];
+        const vector shift(S.translation(time_));
+        const vector shift0(S.translation(storedTime_));
+        forAll(beams_, bi)
+        {
+            const beam& b = beams_[bi];
+            if (!S.touches(bi))
+            {
+                continue;
+            }
+            for (label c = 0; c < b.nCells(); ++c)
+            {
+                const label g = b.start() + c;
+                if (tracked[si*nCells + g])
+                {
+                    continue;
+                }
+                // The cell centre in the surface's frame now and at the
+                // last converged step; the surface near both
+                const point x(b.r0()[c] + b.w()[c] - shift);
+                const point x0(storedX_[g] - shift0);
+                const scalar reach =
+                    mag(x - x0) + b.section().radius() + searchDistance_;
+                contactSurface::nearestPoint now, before;
+                if
+                (
+                    S.geometry().nearest(x0, reach, Zero, before)
+                 && before.distance > 0
+                 && S.geometry().nearest(x, reach, Zero, now)
+                 && now.distance < 0
+                )
+                {
+                    OStringStream os;
+                    os  << "Contact pass-through within the step to time "
+                        << t << ": cell " << c << " of beam " << b.name()
+                        << " has crossed surface " << S.name() << " (from "
+                        << before.distance << " m on its side to "
+                        << -now.distance << " m beyond it) without the"
+                        << " search seeing it. Take smaller steps (deltaT,"
+                        << " or adjustTimeStep), or a larger searchDistance";
+                    return os.str();
+                }
+            }
         }
     }
     return string();
