@@ -483,6 +483,31 @@ if okT and okS:
           % (len(tris), d, d/peak, peak, nTri))
 
 
+# * * * * * * * * * * * * * * 3b. A moving plane * * * * * * * * * * * * * //
+
+# The plane given 0.05 mm above the plane at rest (0.5 % of R: within the
+# tolerance of the start) with a motion that brings it, at t = 1, to its
+# place (and shifted along itself, which a frictionless plane does not
+# feel): the same state and the same moment on the plane (a motion of the
+# wrong sign would leave it 0.1 mm higher, 0.8 of the peak deflection)
+moving = winkler_case("surfaceContact_motion", 100,
+                      geometry="type plane; point (0 0 5e-5); normal"
+                      " (0 0 1); motion table ((0 (0 0 0)) (1 (0.3 0.2"
+                      " -5e-5)));")
+if plane100 and run_ok(moving):
+    a, b = cells(plane100), cells(moving)
+    peak = max(norm(v) for v in a)
+    d = max(norm(sub(u, v)) for u, v in zip(a, b))
+    ma = surface_forces(plane100)["floor"][-1][2]
+    mb = surface_forces(moving)["floor"][-1][2]
+    dm = norm(sub(ma, mb))/norm(ma)
+    check(d < 1e-9*peak and dm < 1e-9,
+          "3b. a plane moved (motion table) to the place of the plane at"
+          " rest: largest cell displacement difference %.2e m, %.1e of the"
+          " peak; moment on the plane %.1e relative (limits 1e-9)"
+          % (d, d/peak, dm))
+
+
 # * * * * * * * * * * * * * * * 4. Ridge (convex edge) * * * * * * * * * * * //
 
 tanA = math.tan(math.radians(5))
