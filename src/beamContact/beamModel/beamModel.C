@@ -138,7 +138,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     contactOutput_(),
     contactForce_(),
     contactGap_(),
-    endsFile_()
+    endsFile_(),
+    reactionsFile_()
 {
     dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     checkMesh();

@@ -85,6 +85,9 @@ class beamModel
         //- End values per time step
         autoPtr<OFstream> endsFile_;
 
+        //- Reactions of the supports per time step
+        autoPtr<OFstream> reactionsFile_;
+
 
     // Private Member Functions
 
@@ -114,6 +117,14 @@ class beamModel
 
         //- Patch index of an end patch of a beam
         label endPatch(const beam& b, const label e) const;
+
+        //- Does the W (translation) or Theta (rotation) condition of end e
+        //- of a beam hold a component (of its displacement, rotation)?
+        bool endHolds(const beam& b, const label e, const bool rotation)
+            const;
+
+        //- Append the reactions of the supports to reactions.dat
+        void writeReactions();
 
         //- The part of contactChanged of kind k
         bool contactChanged
@@ -230,7 +241,8 @@ public:
         void updateFields();
 
         //- Append the values of a converged step: end values to
-        //- beamEnds.dat, the contacts to contacts.dat, contactSummary.dat
+        //- beamEnds.dat, the reactions of the supports to reactions.dat,
+        //- the contacts to contacts.dat, contactSummary.dat
         void writeStep();
 
         //- Write what the registered fields do not hold: the deformed

@@ -13,6 +13,7 @@ License
 #include "beamModel.H"
 #include "uniformState.H"
 #include "postProcessingFile.H"
+#include "beamEndFvPatchVectorField.H"
 #include "asciiIOField.H"
 #include "pointField.H"
 #include "StringStream.H"
@@ -103,6 +104,89 @@ void Foam::beamModel::updateFields()
 }
 
 
+bool Foam::beamModel::endHolds
+(
+    const beam& b,
+    const label e,
+    const bool rotation
+) const
+{
+    const volVectorField& fld = rotation ? Theta_ : W_;
+    return
+        refCast<const beamEndFvPatchVectorField>
+        (
+            fld.boundaryField()[endPatch(b, e)]
+        ).holds() != beamEndFvPatchVectorField::hold::none;
+}
+
+
+void Foam::beamModel::writeReactions()
+{
+    if (!reactionsFile_.valid())
+    {
+        OStringStream os;
+        os  << "# Reactions of the supports: force R (N) and moment M (N m)"
+            << " that the support exerts on the beam at each end that holds"
+            << " a displacement or rotation component; R = -n at the start,"
+            << " +n at the end (n, m of beamEnds.dat), zero where the"
+            << " condition of W (R) or Theta (M) holds nothing" << nl
+            << "# time";
+        for (const beam& b : beams_)
+        {
+            for (label e = 0; e < 2; ++e)
+            {
+                if (!endHolds(b, e, false) && !endHolds(b, e, true))
+                {
+                    continue;
+                }
+                for (const word q : {"R", "M"})
+                {
+                    for (const char c : {'x', 'y', 'z'})
+                    {
+                        os  << ' ' << b.name() << '_'
+                            << (e == 0 ? "start" : "end") << '_' << q << c;
+                    }
+                }
+            }
+        }
+        reactionsFile_ =
+            postProcessingFile(mesh_.time(), "reactions.dat", os.str());
+    }
+
+    OFstream& os = reactionsFile_();
+    os.precision(12);
+    os  << mesh_.time().value();
+    for (const beam& b : beams_)
+    {
+        for (label e = 0; e < 2; ++e)
+        {
+            const bool holdsW = endHolds(b, e, false);
+            const bool holdsTheta = endHolds(b, e, true);
+            if (!holdsW && !holdsTheta)
+            {
+                continue;
+            }
+
+            // The end face's resultants are those of the part beyond the
+            // face on the part before it: the support at the start exerts
+            // -n, -m on the beam, the support at the end +n, +m
+            const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
+            const scalar sign = e == 0 ? -1 : 1;
+            const vector v[2] =
+            {
+                holdsW ? vector(sign*f.n) : vector(Zero),
+                holdsTheta ? vector(sign*f.m) : vector(Zero)
+            };
+            for (const vector& q : v)
+            {
+                os  << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
+            }
+        }
+    }
+    os  << endl;
+}
+
+
 void Foam::beamModel::writeStep()
 {
     if (!endsFile_.valid())
@@ -151,6 +235,8 @@ void Foam::beamModel::writeStep()
         }
     }
     os  << endl;
+
+    writeReactions();
 
     if (contactOutput_.valid())
     {
