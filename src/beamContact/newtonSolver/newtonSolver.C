@@ -264,6 +264,19 @@ bool Foam::newtonSolver::solve
             << ": |R| = " << residual_
             << ", |dw| = " << dwNorm
             << ", |dpsi| = " << dpsiNorm << nl;
+
+        // The same as OpenFOAM's solver lines, for foamLog: logs/R_k,
+        // dw_k, dpsi_k hold iteration k + 1 of each time (initial and
+        // final residual both the norm; No Iterations the iteration)
+        const char* const names[3] = {"R", "dw", "dpsi"};
+        const scalar values[3] = {residual_, dwNorm, dpsiNorm};
+        for (label i = 0; i < 3; ++i)
+        {
+            Info<< "    Newton:  Solving for " << names[i]
+                << ", Initial residual = " << values[i]
+                << ", Final residual = " << values[i]
+                << ", No Iterations " << iterations_ << nl;
+        }
         Info().precision(precision);
 
         if (converged(small, dwNorm, dpsiNorm, Lmax_))

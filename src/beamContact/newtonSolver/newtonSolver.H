@@ -17,7 +17,12 @@ Description
     additively and Lambda multiplicatively, until the residual (before)
     and the correction (of an iteration) are small. Logs each iteration as
     "Newton iteration i: |R| = .., |dw| = .., |dpsi| = .." (Euclidean
-    norms).
+    norms), and again as three lines in the form of OpenFOAM's solver
+    lines, "Newton:  Solving for R, Initial residual = |R|, Final residual
+    = |R|, No Iterations i" (and dw, dpsi), from which OpenFOAM's foamLog
+    writes logs/R_k, logs/dw_k, logs/dpsi_k (time and norm of iteration
+    k + 1 of each step: the count starts again at every "Time = " line,
+    also at the retry of a step after a cut-back).
 
     The residual is small when |R| < residualTolerance, or when the norms
     of the force equations |R_F| (N) and of the moment equations |R_M|
