@@ -22,6 +22,18 @@
              of maxRotationStep (pi/4) and the twist is 2 pi x/L in every
              cell (1e-9 rad); with adjustTimeStep no the same case stops
              with a message (the turn of 2 pi in one step would be lost).
+  maxDeltaT: the follower load from deltaT 0.001 (the shipped step) with
+             adjustTimeStep and no maxDeltaT: no step exceeds the
+             documented default 10 deltaT = 0.01 (steps spread evenly
+             onto endTime may be a little shorter: the largest must lie
+             in [0.009, 0.01]); without the bound (maxDeltaT 1, the old
+             default) the steps grow to 0.054 (printed). Restarted from
+             its first written time (the restart's Time has the last
+             step as deltaT; the default comes from controlDict's) it
+             takes the straight run's steps (written at 0.4 and 0.8,
+             adjustableRunTime: a restart starts from the time of the
+             directory name, which with timeStep control and
+             timePrecision 6 is not the time to the last digit).
   minStep:   maxIterations 2 (no step converges): the run halves the step
              down to minDeltaT, then stops with exit 1, says why and leaves
              0/ unchanged."""
@@ -178,6 +190,42 @@ check(p.returncode == 1 and "less than pi" in p.stdout
       and "cantilever_end" in p.stdout,
       "the same with adjustTimeStep no: exit %d, message names the patch"
       " and the limit: %s" % (p.returncode, "less than pi" in p.stdout))
+
+# * * * * * * * * * * * * * * * default maxDeltaT * * * * * * * * * * * * * //
+
+
+def grown(name, maxDeltaT=None):
+    case = bc.prepare("beams/followerLoad", name)
+    adjustable(case, "0.4")
+    if maxDeltaT:
+        add_entries(case, "system/controlDict", "maxDeltaT %s;" % maxDeltaT)
+    bc.run(case)
+    return case, newton_rows(case)[0]
+
+
+free, rowsD = grown("loadStepDefaultMax")
+_, rowsB = grown("loadStepUnbounded", "1")
+largest = max(r[2] for r in rowsD)
+check(rowsD[-1][0] == 1 and 0.009 <= largest <= 0.01*(1 + 1e-12),
+      "follower load from deltaT 0.001 without maxDeltaT: %d steps to t = %g,"
+      " largest %.6g (default maxDeltaT 10 deltaT = 0.01; limits [0.009,"
+      " 0.01]); with maxDeltaT 1 (the old default) %d steps, largest %.4g"
+      % (len(rowsD), rowsD[-1][0], largest, len(rowsB),
+         max(r[2] for r in rowsB)))
+first = [d for d in bc.times(free) if d != "0"][0]
+for d in bc.times(free):
+    if d not in ("0", first):
+        subprocess.call(["rm", "-rf", os.path.join(free, d)])
+bc.set_entry(os.path.join(free, "system/controlDict"), "startFrom",
+             "latestTime")
+bc.run(free, apps=("beamContactFoam",))
+rowsR, _ = newton_rows(free, first)
+after = [r for r in rowsD if r[0] > float(first) + 1e-12]
+check(len(rowsR) == len(after) and all(
+    abs(a[0] - b[0]) < 1e-12 and abs(a[2] - b[2]) < 1e-12
+    for a, b in zip(after, rowsR)),
+      "restart from %s without maxDeltaT: %d steps, the straight run's times"
+      " and deltaT (%d)" % (first, len(rowsR), len(after)))
 
 # * * * * * * * * * * * * * * * * minimum step * * * * * * * * * * * * * * * //
 

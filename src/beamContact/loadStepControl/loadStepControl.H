@@ -53,8 +53,15 @@ Usage
     \table
         Property       | Description                          | Required | Default
         adjustTimeStep | automatic load-step control (switch) | no       | no
-        maxDeltaT      | largest step (> 0)                   | no       | endTime - startTime
+        maxDeltaT      | largest step (> 0)                   | no       | 10 deltaT, at most endTime - startTime
     \endtable
+
+    The default maxDeltaT is ten times the first step (the deltaT of
+    controlDict, also on a restart): growthFactor 1.5 reaches it after six
+    easy steps. A first step chosen small says the load path is hard at
+    its start; without a bound the step grows on until a step fails and
+    is cut back, which costs the failed Newton iterations. Set maxDeltaT
+    for larger steps.
 
     Sub-dictionary \c newton of system/fvSolution (with the entries of
     newtonSolver), used with adjustTimeStep yes:
@@ -113,6 +120,9 @@ class loadStepControl
     //- Newton solves of a step (one, and one more per change of the
     //- contact sets or multipliers)
     static const label maxSolves = 200;
+
+    //- Default maxDeltaT: this times the first step (deltaT)
+    static constexpr scalar maxDeltaTFactor = 10;
 
 
     // Private Data

@@ -75,11 +75,19 @@ void Foam::loadStepControl::readControls()
             << " must be positive, found " << dt << nl
             << exit(FatalIOError);
     }
+
+    // Default largest step: maxDeltaTFactor times the first one (deltaT of
+    // controlDict, also on a restart, whose Time has the last step), at
+    // most the rest of the run: a step is not let grow from a deltaT
+    // chosen small to a large part of the run (from which it would
+    // likely be cut back again)
+    const scalar firstDeltaT =
+        dictionaryChecks::getPositive(controlDict, "deltaT");
     maxDeltaT_ = dictionaryChecks::getPositiveOrDefault
     (
         controlDict,
         "maxDeltaT",
-        max(span, dt)
+        min(maxDeltaTFactor*firstDeltaT, max(span, dt))
     );
 
     const dictionary& dict = newtonDict(model_);
