@@ -40,8 +40,9 @@ Usage
     loadStepControl.H.
     Output per written time: W, Theta, beamForce, beamMoment and
     polyMesh/points, with contact also contactForce, contactGap and
-    uniform/contactState; per step: postProcessing/<startTime>/beamEnds.dat
-    and newton.dat, with contact also contacts.dat and contactSummary.dat.
+    uniform/contactState; per step: postProcessing/<startTime>/beamEnds.dat,
+    reactions.dat and newton.dat, with contact also contacts.dat and
+    contactSummary.dat. Serial only: -parallel is not an option.
 
 \*---------------------------------------------------------------------------*/
 
@@ -56,7 +57,32 @@ int main(int argc, char *argv[])
 {
     argList::addNote
     (
-        "Quasi-static finite volume solver for Simo-Reissner beams"
+        "Quasi-static finite volume solver for geometrically exact"
+        " (Simo-Reissner) beams in contact. Pseudo-time is the load"
+        " parameter: each step is solved by Newton-Raphson on the coupled"
+        " system of all beams and their contacts. Serial only (no"
+        " -parallel): one process solves the whole system."
+    );
+    argList::addNote("");
+    argList::addNote
+    (
+        "Reads constant/beamProperties (beams, optional contact), 0/W and"
+        " 0/Theta (end conditions on <beam>_start, <beam>_end), the newton"
+        " dictionary of system/fvSolution and system/controlDict (endTime"
+        " is the full load, deltaT the step; adjustTimeStep, maxDeltaT)."
+        " Run beamMesh first."
+    );
+    argList::addNote("");
+    argList::addNote
+    (
+        "Writes per written time W, Theta, beamForce, beamMoment,"
+        " polyMesh/points, uniform/beamState (with contact also"
+        " contactForce, contactGap, uniform/contactState); per step"
+        " postProcessing/<startTime>/beamEnds.dat (end values), reactions.dat"
+        " (support reactions), newton.dat (iterations), with contact"
+        " contacts.dat and contactSummary.dat. The log lists every Newton"
+        " iteration, also as 'Newton:  Solving for R, ...' lines for"
+        " foamLog. README.md has the details."
     );
     argList::noParallel();
 
