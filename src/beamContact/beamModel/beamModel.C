@@ -139,7 +139,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     penetrations_(),
     contactForce_(),
     contactGap_(),
-    endsFile_()
+    endsFile_(),
+    reactionsFile_()
 {
     dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     checkMesh();
