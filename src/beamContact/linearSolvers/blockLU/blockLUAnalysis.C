@@ -49,6 +49,16 @@ Foam::labelList approximateMinimumDegree
     );
     const label n = start.size() - 1;
     labelList order(n);
+    if (index.empty())
+    {
+        // No edges (e.g. a single one-cell beam): every order is minimal,
+        // and amd_order rejects the null pointer of an empty list
+        forAll(order, c)
+        {
+            order[c] = c;
+        }
+        return order;
+    }
     const int status = amd_order
     (
         n, start.cdata(), index.cdata(), order.data(), nullptr, nullptr
