@@ -15,8 +15,12 @@ by w_y = -0.12 m in 60 steps, linear penalty 1e8 N/m.
   w_y = -0.01 m; the initial slope extrapolated to t = 6 gives
   n_c = 24 E I Delta / l^3 = 168.00 N within 1 % (the paper: +0.42 %); the
   discretisation error at 27 CVs is a few tenths of a percent.
-- Mesh study: the final contact force from 9, 27, 81 CVs against 243 CVs
-  converges with observed order >= 1.8 (the scheme is second order).
+- Mesh study: the final contact force from 13, 39, 117 CVs against 351
+  CVs converges with observed order >= 1.8 (the scheme is second order).
+- The fewest cells a beam in contact may have (13, contactKind::minCells,
+  the rule: the contact force within 5 % of the converged one) give the
+  final force within 5 % of 351 CVs' (measured +4.8 %; 11 CVs give +6.7 %,
+  9 CVs +10.7 %, 5 CVs +76 %).
 - A contact point exactly on a cell face (28 CVs: the crossing at the
   midpoint is a face) is counted once: one contact row per step, and its
   force at t = 6 within 1 % of both odd neighbours (27 and 29 CVs), whose
@@ -108,17 +112,21 @@ check(abs(err) < 0.01, "linear check: initial slope extrapolated to t = 6:"
       " %.4f N against 24 E I Delta/l^3 = %.2f N: %+.3f %% (limit 1 %%)"
       % (slope, analytic, 100*err))
 
-# Mesh study against 243 CVs
+# Mesh study against 351 CVs, from the fewest cells a beam in contact may
+# have (13, contactKind::minCells)
 forces = {}
-for n in (9, 81, 243):
+for n in (13, 39, 117, 351):
     forces[n] = final_force(run("perpendicularBeams_%d" % n, n))[0]
-forces[27] = F27
-errs = [abs(forces[n] - forces[243]) for n in (9, 27, 81)]
+errs = [abs(forces[n] - forces[351]) for n in (13, 39, 117)]
 orders = [math.log(errs[i]/errs[i + 1])/math.log(3) for i in range(2)]
-check(min(orders) >= 1.8, "mesh study, final contact force against 243 CVs"
-      " (%.6g N): 9/27/81 CVs %.6g, %.6g, %.6g N, observed orders %.2f,"
-      " %.2f (>= 1.8)" % (forces[243], forces[9], forces[27], forces[81],
+check(min(orders) >= 1.8, "mesh study, final contact force against 351 CVs"
+      " (%.6g N): 13/39/117 CVs %.6g, %.6g, %.6g N, observed orders %.2f,"
+      " %.2f (>= 1.8)" % (forces[351], forces[13], forces[39], forces[117],
                           orders[0], orders[1]))
+dev13 = forces[13]/forces[351] - 1
+check(abs(dev13) < 0.05, "fewest cells allowed in contact (13 CVs): final"
+      " contact force %.6g N, %+.2f %% of 351 CVs' (limit 5 %%, the rule of"
+      " contactKind::minCells)" % (forces[13], 100*dev13))
 
 # Contact point on a cell face: 28 CVs against 27 and 29
 case28 = run("perpendicularBeams_28", 28)

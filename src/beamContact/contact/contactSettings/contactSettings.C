@@ -290,6 +290,19 @@ Foam::contactSettings::contactSettings
         ) == "everyIteration";
 
     readKinds(dict);
+
+    // Too few cells to resolve a contact on (contactKind::minCells)
+    forAll(beams, a)
+    {
+        if (paired(a))
+        {
+            contactKind::checkCells(dict, beams[a], "is paired in 'pairs'");
+        }
+        else if (allowed(a, a))
+        {
+            contactKind::checkCells(dict, beams[a], "is listed in 'self'");
+        }
+    }
 }
 
 

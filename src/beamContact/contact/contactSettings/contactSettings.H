@@ -110,6 +110,12 @@ Usage
         }
     }
     \endverbatim
+    A beam paired in \c pairs or listed in \c self needs at least
+    contactKind::minCells (13) cells, else the start is a FatalIOError from
+    its entry in constant/beamProperties: with fewer the contact force is
+    off by more than 5 % of the converged one (perpendicular beams: +76 %
+    at 5 cells, +11 % at 9, +6.7 % at 11, +4.8 % at 13; 1 cell cannot bend,
+    2 and 4 cells meet the contact by turning their cells; README, Contact).
 
 SourceFiles
     contactSettings.C

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "rigidSurface.H"
+#include "contactKind.H"
 
 // * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
 
@@ -93,6 +94,20 @@ Foam::rigidSurface::rigidSurface
     if (dict.found("motion"))
     {
         motion_ = Function1<vector>::New("motion", dict);
+    }
+
+    // Too few cells to resolve a contact on (contactKind::minCells)
+    forAll(beams, bi)
+    {
+        if (beams_[bi])
+        {
+            contactKind::checkCells
+            (
+                dict,
+                beams[bi],
+                "is in the 'beams' of surface '" + name + "'"
+            );
+        }
     }
 }
 

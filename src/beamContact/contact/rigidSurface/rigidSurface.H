@@ -43,6 +43,11 @@ Usage
         motion      table ((0 (0 0 0)) (1 (0 0 0.1)));
     }
     \endverbatim
+    A beam in \c beams needs at least contactKind::minCells (13) cells, as
+    for beam-to-beam contact (contactSettings.H), else the start is a
+    FatalIOError from its entry in constant/beamProperties (the surface
+    force acts at the cell centres: the cable on the seabed with 1 cell
+    misses the seabed, with 4 cells its force is +19 %).
 
 SourceFiles
     rigidSurface.C

@@ -45,4 +45,32 @@ Foam::scalar Foam::contactKind::searchDistance
 }
 
 
+void Foam::contactKind::checkCells
+(
+    const dictionary& dict,
+    const beam& b,
+    const string& role
+)
+{
+    if (b.nCells() >= minCells)
+    {
+        return;
+    }
+    const dictionary& beamDict =
+        dict.topDict().subDict("beams").subDict(b.name());
+    FatalIOErrorInFunction(beamDict)
+        << "Beam '" << b.name() << "' has nCells " << b.nCells()
+        << ", fewer than the " << label(minCells) << " that a beam in contact"
+        << " needs (it " << role.c_str() << ")." << nl
+        << "With fewer cells the contact force is off by more than 5 %"
+        << " of the converged one: perpendicular beams (point contact) "
+        << "+76 % at 5 cells, +11 % at 9, +6.7 % at 11, +4.8 % at 13; a"
+        << " beam of 1 cell cannot bend, one of 2 or 4 meets the contact"
+        << " by turning its cells; twisted beams (line contact) fail below"
+        << " 6 cells (README, Contact)." << nl
+        << "Set its nCells to " << label(minCells) << " or more." << nl
+        << exit(FatalIOError);
+}
+
+
 // ************************************************************************* //

@@ -106,6 +106,14 @@ public:
         );
 
 
+    // Static Data
+
+        //- Fewest cells of a beam that can be in contact (any kind): with
+        //- fewer the contact force is off by more than 5 % in the
+        //- benchmarks (README, Contact)
+        static const label minCells = 13;
+
+
     // Static Member Functions
 
         //- The searchDistance entry of the contact dictionary (> 0, m;
@@ -114,6 +122,16 @@ public:
         (
             const dictionary& contactDict,
             const beamCollection& beams
+        );
+
+        //- FatalIOError (from the beam's entry in constant/beamProperties)
+        //- if beam b, which may be in contact as role says, has fewer than
+        //- minCells cells; dict: any dictionary of constant/beamProperties
+        static void checkCells
+        (
+            const dictionary& dict,
+            const beam& b,
+            const string& role
         );
 
 
