@@ -48,7 +48,7 @@ std::string beamEntries
     const std::string& radius
 )
 {
-    return name + " { nCells 4; centreline { type straightLine; start "
+    return name + " { nCells 13; centreline { type straightLine; start "
         + start + "; direction " + direction + "; length 1; }"
         + " crossSection { radius " + radius + "; }"
         + " material { E 1e9; nu 0.3; } }";

@@ -56,8 +56,11 @@ void Foam::contactKind::checkCells
     {
         return;
     }
-    const dictionary& beamDict =
-        dict.topDict().subDict("beams").subDict(b.name());
+    // The beam's entry when dict lies in constant/beamProperties
+    const dictionary* beamsPtr = dict.topDict().subDictPtr("beams");
+    const dictionary* beamPtr =
+        beamsPtr ? beamsPtr->subDictPtr(b.name()) : nullptr;
+    const dictionary& beamDict = beamPtr ? *beamPtr : dict;
     FatalIOErrorInFunction(beamDict)
         << "Beam '" << b.name() << "' has nCells " << b.nCells()
         << ", fewer than the " << label(minCells) << " that a beam in contact"
