@@ -18,7 +18,13 @@ a beam on a plane.
   exactly one warning for the pair), and the end of the log gives the
   largest penetration of the run, equal to the largest -minGap of
   contactSummary.dat to 1e-9 relative; the shipped penalty 1e8 gives no
-  warning."""
+  warning.
+- the augmented Lagrangian (insideNewton: Uzawa updates, linear; penalty
+  1e4 N/m, so that they converge slowly) with maxUpdates 2 and
+  gapTolerance 1e-9 m: the
+  step whose updates are used up with a gap still open stops (exit 1),
+  naming the pair and the keyword (before, it was accepted as a penalty
+  solution with a warning)."""
 
 import os
 import re
@@ -136,5 +142,23 @@ check(rc == 0 and "Contact penetration at time" not in log
       and "Largest contact penetration of the run" in log,
       "the shipped penalty 1e8 N/m: exit %d, no warning, the largest"
       " penetration printed" % rc)
+
+# 4. The multiplier updates of a step used up
+case = perpendicular("updatesUsedUp", endTime=0.5, penalty="1e4")
+path = os.path.join(case, "constant", "beamProperties")
+text = open(path).read()
+text, n = re.subn(r"law\s+linearPenalty;", "law augmentedLagrangian;"
+                  " gapTolerance 1e-9; update insideNewton; maxUpdates 2;",
+                  text,
+                  count=1)
+assert n == 1
+open(path, "w").write(text)
+rc, log = solve(case)
+used = "used all their updates (maxUpdates 2)" in log
+check(rc == 1 and used and "beams beam1 and beam2" in log,
+      "augmented Lagrangian insideNewton, penalty 1e4 N/m, gapTolerance"
+      " 1e-9 m, maxUpdates 2: exit %d,"
+      " the step stops naming the updates used up and the pair: %s"
+      % (rc, used))
 
 check.done()

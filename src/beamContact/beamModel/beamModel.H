@@ -226,7 +226,7 @@ public:
         );
 
         //- Empty, or the message of a contact pass-through
-        string contactPassThrough(const scalar t) const;
+        string contactFailure(const scalar t) const;
 
         //- Wall-clock seconds of the contact search so far
         scalar contactSearchTime() const;

@@ -68,14 +68,14 @@ bool Foam::beamModel::contactChanged
 }
 
 
-Foam::string Foam::beamModel::contactPassThrough(const scalar t) const
+Foam::string Foam::beamModel::contactFailure(const scalar t) const
 {
     string message;
     for (const contactKind& k : contact_)
     {
         if (message.empty())
         {
-            message = k.passThrough(t);
+            message = k.failure(t);
         }
     }
     return message;

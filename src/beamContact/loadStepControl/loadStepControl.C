@@ -167,7 +167,7 @@ Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
             return os.str();
         }
     }
-    return model_.contactPassThrough(t);
+    return model_.contactFailure(t);
 }
 
 

@@ -255,8 +255,9 @@ class beamToBeamContact
         //- Record a new contact found deeper than the smaller radius
         void checkNew(const contactPair& p, const pointContact& k);
 
-        //- Warn if a gap is above gapTolerance with no updates left
-        void warnUpdates() const;
+        //- Empty, or the message of a gap above gapTolerance with no
+        //- multiplier updates left
+        string updatesUsedUp(const scalar t) const;
 
         //- New point contact of segments kA of beam bA and kB of bB
         void searchPoint
@@ -367,7 +368,7 @@ public:
             List<vector>& dpsi
         );
 
-        string passThrough(const scalar t) const;
+        string failure(const scalar t) const;
 
         //- (Normals and pairs)
         void storeState();

@@ -52,7 +52,7 @@ Foam::string Foam::beamToBeamContact::cells(const contactPair& p) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
+Foam::string Foam::beamToBeamContact::failure(const scalar t) const
 {
     if (!newTooDeep_.empty())
     {
@@ -62,6 +62,11 @@ Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
     if (!swept.empty())
     {
         return swept;
+    }
+    const string updates(updatesUsedUp(t));
+    if (!updates.empty())
+    {
+        return updates;
     }
     OStringStream os;
     forAll(pairs_, i)
@@ -104,7 +109,7 @@ Foam::string Foam::beamToBeamContact::passThrough(const scalar t) const
             return os.str();
         }
     }
-    return string();
+    return updatesUsedUp(t);
 }
 
 

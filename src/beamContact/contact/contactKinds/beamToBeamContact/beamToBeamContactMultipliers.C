@@ -197,33 +197,43 @@ void Foam::beamToBeamContact::updateMultipliersInside(const label iteration)
 }
 
 
-void Foam::beamToBeamContact::warnUpdates() const
+Foam::string Foam::beamToBeamContact::updatesUsedUp
+(
+    const scalar t
+) const
 {
     // A converged step whose multipliers ran out of updates with a gap
-    // still beyond the tolerance
-    scalar worst = 0;
+    // still beyond the tolerance (an active contact within it would have
+    // been due for an update otherwise)
+    label worst = -1;
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
         const beamContactLaw& L = law(p);
-        if (p.active && p.valid && L.multipliers())
+        const scalar g = mag(kernels_[i].gap);
+        if
+        (
+            p.active && p.valid && L.multipliers() && g >= L.gapTolerance()
+         && (worst < 0 || g > mag(kernels_[worst].gap))
+        )
         {
-            const scalar g = mag(kernels_[i].gap);
-            if (g >= L.gapTolerance())
-            {
-                worst = max(worst, g);
-            }
+            worst = i;
         }
     }
-    if (worst > 0)
+    if (worst < 0)
     {
-        WarningInFunction
-            << "The augmented Lagrangian multipliers used all maxUpdates ("
-            << updates_ << ") of the step with a gap |g| = " << worst
-            << " m still above gapTolerance: the step is accepted as a"
-            << " penalty solution; raise maxUpdates or take smaller steps"
-            << endl;
+        return string();
     }
+    const contactPair& p = pairs_[worst];
+    OStringStream os;
+    os  << "The augmented Lagrangian multipliers of the step to time " << t
+        << " used all their updates (maxUpdates " << law(p).maxUpdates()
+        << ") with a gap |g| = " << mag(kernels_[worst].gap) << " m of "
+        << pairName(p).c_str() << " (" << cells(p).c_str() << ") still"
+        << " above gapTolerance " << law(p).gapTolerance() << " m. Raise"
+        << " maxUpdates, take smaller steps (deltaT, or adjustTimeStep) or"
+        << " raise the penalty";
+    return os.str();
 }
 
 
@@ -273,11 +283,8 @@ Foam::beamToBeamContact::updateMultipliersNested
     }
     if (!nestedDue)
     {
-        // Inside Newton: not converged until the gaps are
-        if (!insideDue)
-        {
-            warnUpdates();
-        }
+        // Inside Newton: not converged until the gaps are (a gap still
+        // open with no updates left is the step's failure)
         return insideDue ? nestedUpdate::updated : nestedUpdate::none;
     }
 

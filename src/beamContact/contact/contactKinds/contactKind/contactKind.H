@@ -21,7 +21,7 @@ Description
                          -> updateMultipliersInside(iteration) -> addTo
         per converged    updateActiveSet(true), then
         Newton solve     updateMultipliersNested (a change: Newton goes on)
-        per step         passThrough, storeState (or restoreState),
+        per step         failure, storeState (or restoreState),
                          writeRows and writeStep
         per write        write
 
@@ -178,8 +178,12 @@ public:
             List<vector>& dpsi
         ) = 0;
 
-        //- Empty, or the message of a pass-through in the current state
-        virtual string passThrough(const scalar t) const = 0;
+        //- Empty, or why the converged state of the step at time t is not
+        //- a contact solution: a pass-through (the beams passed through
+        //- each other or a surface, also unseen within the step), or the
+        //- multiplier updates of the step used up with a gap above
+        //- gapTolerance
+        virtual string failure(const scalar t) const = 0;
 
         //- Store the state as the last converged one
         virtual void storeState() = 0;

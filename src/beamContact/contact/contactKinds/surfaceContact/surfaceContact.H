@@ -238,7 +238,7 @@ public:
             List<vector>& dpsi
         );
 
-        string passThrough(const scalar t) const;
+        string failure(const scalar t) const;
 
         void storeState();
 

@@ -17,7 +17,7 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::string Foam::surfaceContact::passThrough(const scalar t) const
+Foam::string Foam::surfaceContact::failure(const scalar t) const
 {
     if (!newTooDeep_.empty())
     {
@@ -37,7 +37,36 @@ Foam::string Foam::surfaceContact::passThrough(const scalar t) const
             return os.str();
         }
     }
-    return sweptPassThrough(t);
+    const string swept(sweptPassThrough(t));
+    if (!swept.empty())
+    {
+        return swept;
+    }
+
+    // The multiplier updates used up with a gap above its tolerance
+    for (const pair& p : pairs_)
+    {
+        const beamContactLaw& L = surfaces_[p.surface].law();
+        if
+        (
+            p.active && p.valid && L.multipliers()
+         && mag(p.gap) > L.gapTolerance()
+        )
+        {
+            OStringStream os;
+            os  << "The augmented Lagrangian multipliers of the step to time "
+                << t << " used all their updates (maxUpdates "
+                << L.maxUpdates() << ") with a gap |g| = " << mag(p.gap)
+                << " m of cell " << p.cell << " of beam "
+                << beams_[p.beam].name() << " on surface "
+                << surfaces_[p.surface].name() << " still above"
+                << " gapTolerance " << L.gapTolerance() << " m. Raise"
+                << " maxUpdates, take smaller steps (deltaT, or"
+                << " adjustTimeStep) or raise the penalty";
+            return os.str();
+        }
+    }
+    return string();
 }
 
 
