@@ -204,4 +204,22 @@ check(rc == 1 and crash is None and dirs == ["0"]
       and digest(os.path.join(case, "0")) == zero,
       "unsupported: exit status %d (expected 1, no signal), time"
       " directories %s (expected 0 only, unchanged)" % (rc, " ".join(dirs)))
+
+# * * * * * * * * * * * * * * * * roundOffFloor * * * * * * * * * * * * * * //
+
+# A residualTolerance below the round-off floor of the residual: the
+# message says that the residual test failed, with the numbers, that the
+# corrections are at round-off and what to change
+case = bc.prepare("beams/simplySupported", "nonConvergence_floor",
+                  [("system/fvSolution", "residualTolerance", "1e-16")])
+bc.run(case, apps=("beamMesh",))
+rc, log = solve(case)
+named = all(t in log for t in ("the residual test failed",
+                               "against residualTolerance 1e-16",
+                               "round-off floor", "Raise residualTolerance"))
+m = re.search(r"round-off floor, about ([0-9.e+-]*[0-9])", log)
+check(rc == 1 and named,
+      "roundOffFloor: residualTolerance 1e-16: exit %d, the message names the"
+      " residual test, its tolerance, the floor (%s) and the remedy: %s"
+      % (rc, m.group(1) if m else "-", named))
 check.done()

@@ -57,6 +57,9 @@ Foam::newtonSolver::newtonSolver
     diverged_(false),
     confirm_(false),
     Lmax_(0),
+    residualSmall_(false),
+    endsConverged_(true),
+    floor_(GREAT),
     timer_(),
     assemblyTime_(0),
     solveTime_(0)
@@ -161,6 +164,42 @@ bool Foam::newtonSolver::converged
 }
 
 
+Foam::string Foam::newtonSolver::residualTest() const
+{
+    OStringStream os;
+    os  << "|R| = " << residual_;
+    if (residualTolerance_ > 0)
+    {
+        os  << " against residualTolerance " << residualTolerance_;
+    }
+    if (relativeTolerance_ > 0)
+    {
+        os  << (residualTolerance_ > 0 ? ", or" : " against")
+            << " relativeTolerance " << relativeTolerance_ << " of the"
+            << " force scale";
+    }
+    return os.str();
+}
+
+
+Foam::string Foam::newtonSolver::correctionTest() const
+{
+    OStringStream os;
+    os  << "|phi| = " << correction_;
+    if (correctionTolerance_ > 0)
+    {
+        os  << " against correctionTolerance " << correctionTolerance_;
+    }
+    else
+    {
+        os  << " against relativeTolerance " << relativeTolerance_
+            << " of the longest beam " << Lmax_ << " m (|dw|) and 1 rad"
+            << " (|dpsi|)";
+    }
+    return os.str();
+}
+
+
 void Foam::newtonSolver::start(const beamModel& model)
 {
     iterations_ = 0;
@@ -170,6 +209,9 @@ void Foam::newtonSolver::start(const beamModel& model)
     residual_ = 0;
     correction_ = 0;
     confirm_ = false;
+    residualSmall_ = false;
+    endsConverged_ = true;
+    floor_ = GREAT;
 
     // A correction beyond 100 times the longest beam (or 1e3 rad) is
     // divergence, not a Newton step
@@ -226,6 +268,8 @@ bool Foam::newtonSolver::solve
         // Newton step, accurate to the square of the last correction),
         // without factorising again
         const bool small = residualSmall(model, system_, Lmax_);
+        residualSmall_ = small;
+        floor_ = (iterations_ - solveStart > 1) ? min(floor_, residual_) : GREAT;
         confirm_ = !confirm_ && iterations_ > 1 && small;
         bool solved = true;
         if (confirm_)
@@ -279,13 +323,15 @@ bool Foam::newtonSolver::solve
         }
         Info().precision(precision);
 
+        endsConverged_ = true;
         if (converged(small, dwNorm, dpsiNorm, Lmax_))
         {
             // End nodes and face resultants of the corrected state; not
             // converged while an end rotation under its moment is not
             model.assemble(system_, t, false);
             assemblyTime_ += timer_.timeIncrement();
-            if (model.endsConverged())
+            endsConverged_ = model.endsConverged();
+            if (endsConverged_)
             {
                 if (!firstIterations_)
                 {
@@ -341,7 +387,32 @@ Foam::string Foam::newtonSolver::failure(const word& time) const
         os  << "Newton did not converge at time " << time << " within "
             << maxIterations_ << " iterations of a Newton solve (iteration "
             << iterations_ << " of the step, last |R| = " << residual_
-            << ", |phi| = " << correction_ << ").";
+            << ", |phi| = " << correction_ << "): ";
+        if (!endsConverged_)
+        {
+            os  << "the rotation of an end under its moment did not"
+                << " converge.";
+        }
+        else if (!residualSmall_)
+        {
+            os  << "the residual test failed (" << residualTest().c_str()
+                << ")";
+            if (correction_ < 1e-12*max(Lmax_, scalar(1)))
+            {
+                os  << ", while the corrections are at round-off: |R| has"
+                    << " reached its round-off floor, about " << floor_
+                    << ". Raise residualTolerance above it, or use"
+                    << " relativeTolerance (relative to the beams' forces)";
+            }
+            os  << ".";
+        }
+        else
+        {
+            os  << "the correction test failed (" << correctionTest().c_str()
+                << ").";
+        }
+        os  << " Smaller steps (deltaT, or adjustTimeStep yes) help a step"
+            << " that is too nonlinear.";
     }
     return os.str();
 }

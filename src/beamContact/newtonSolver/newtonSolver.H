@@ -143,6 +143,14 @@ class newtonSolver
         //- The longest beam (the scale of a diverging correction)
         scalar Lmax_;
 
+        //- Did the last iteration pass the residual test? Did the end
+        //- rotations of the last converged iterate converge? The smallest
+        //- |R| of the solve after its first iteration (the round-off floor
+        //- where the corrections are at round-off)
+        bool residualSmall_;
+        bool endsConverged_;
+        scalar floor_;
+
         //- Wall-clock seconds spent in assembly and in the linear solver
         clockTime timer_;
         scalar assemblyTime_;
@@ -158,6 +166,10 @@ class newtonSolver
             const beamSystem& system,
             const scalar Lmax
         ) const;
+
+        //- The residual and the correction test with their numbers
+        string residualTest() const;
+        string correctionTest() const;
 
         //- Converged, with the residual small (residualSmall) and the
         //- corrections (norms) small?
