@@ -42,6 +42,9 @@ Usage
     polyMesh/points, with contact also contactForce, contactGap and
     uniform/contactState; per step: postProcessing/<startTime>/beamEnds.dat
     and newton.dat, with contact also contacts.dat and contactSummary.dat.
+    A time is complete or marked incomplete (<time>/incomplete, left by a
+    run killed while writing it); startFrom latestTime moves incomplete
+    times to <time>.incomplete with a warning (incompleteTimes.H).
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,6 +52,7 @@ Usage
 #include "sigFpe.H"
 #include "beamModel.H"
 #include "loadStepControl.H"
+#include "incompleteTimes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,6 +65,11 @@ int main(int argc, char *argv[])
     argList::noParallel();
 
     #include "setRootCase.H"
+
+    // A time that a killed run left incomplete: moved aside with startFrom
+    // latestTime, an error as the start time, before Time reads it
+    incompleteTimes::skip(args);
+
     #include "createTime.H"
     #include "createMesh.H"
 

@@ -188,6 +188,7 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     writeInterval_(-1),
     nextDeltaT_(runTime.deltaTValue()),
     cutBacks_(0),
+    completing_(false),
     log_(),
     outputTimer_(),
     outputTime_(0),
@@ -201,7 +202,11 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
 
 bool Foam::loadStepControl::loop()
 {
-    if (!runTime_.run())
+    // Executes the function objects, which write their state into the time
+    // written last: that time is complete then
+    const bool running = runTime_.run();
+    completeTime();
+    if (!running)
     {
         return false;
     }

@@ -47,6 +47,7 @@ Description
     of cut-backs before it converged) and a comment line per cut-back
     (time tried, step, cause). Each written time gets uniform/loadStep
     with the step that would come next, from which a restart continues.
+    A time is written complete or marked incomplete (incompleteTimes.H).
 
 Usage
     system/controlDict:
@@ -142,6 +143,10 @@ class loadStepControl
         //- Cut-backs before the last step converged
         label cutBacks_;
 
+        //- The time written last is still marked incomplete: the function
+        //- objects write their state into it at the next run()
+        bool completing_;
+
         //- postProcessing/<startTime>/newton.dat (opened when first used)
         autoPtr<OFstream> log_;
 
@@ -173,9 +178,14 @@ class loadStepControl
         string solveStep(const scalar tPrevious);
 
         //- Write the fields, the points, the contact state and (with
-        //- adjustTimeStep) uniform/loadStep, the next step; FatalError if
+        //- adjustTimeStep) uniform/loadStep, the next step, after the
+        //- marker of an incomplete time (incompleteTimes); FatalError if
         //- they cannot be written
-        void writeTime() const;
+        void writeTime();
+
+        //- Remove the marker of the time written last, once everything of
+        //- it is written (the function objects' state too)
+        void completeTime();
 
         //- newton.dat, opened at the first use
         OFstream& log();

@@ -14,6 +14,7 @@ License
 #include "dictionaryChecks.H"
 #include "postProcessingFile.H"
 #include "uniformState.H"
+#include "incompleteTimes.H"
 #include "Switch.H"
 #include "mathematicalConstants.H"
 
@@ -133,9 +134,13 @@ void Foam::loadStepControl::readControls()
 }
 
 
-void Foam::loadStepControl::writeTime() const
+void Foam::loadStepControl::writeTime()
 {
-    bool ok = runTime_.writeNow();
+    // Complete or marked incomplete: the marker goes in first and out last,
+    // when every file of the time is closed (completeTime, incompleteTimes.H)
+    bool ok = incompleteTimes::beginWrite(runTime_);
+    completing_ = true;
+    ok = runTime_.writeNow() && ok;
     model_.write();
     if (adjust_)
     {
@@ -154,6 +159,20 @@ void Foam::loadStepControl::writeTime() const
             << runTime_.timePath() << " (is the directory writable?)" << nl
             << exit(FatalError);
     }
+}
+
+
+void Foam::loadStepControl::completeTime()
+{
+    if (completing_ && !incompleteTimes::endWrite(runTime_))
+    {
+        FatalErrorInFunction
+            << "Cannot remove " << incompleteTimes::marker << " from time "
+            << runTime_.timeName() << " in " << runTime_.timePath()
+            << " (is the directory writable?)" << nl
+            << exit(FatalError);
+    }
+    completing_ = false;
 }
 
 
@@ -179,6 +198,7 @@ void Foam::loadStepControl::stop(const string& why)
     {
         model_.updateFields();
         writeTime();
+        completeTime();
     }
 
     printTimes();
