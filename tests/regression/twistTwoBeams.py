@@ -200,4 +200,32 @@ check(abs(summary["time"][-1] - 4) < 1e-9 and gmax < 1e-5, "8 pi,"
       " active contact %.3g m (limit 1e-5 m); Newton iterations per step"
       " mean %.1f, max %d" % (summary["time"][-1], gmax,
                               sum(its)/len(its), max(its)))
+
+# 2 pi with the augmented Lagrangian and otherwise the shipped settings
+# (maxIterations 25, the 20 fixed steps; and adjustTimeStep with maxDeltaT
+# the shipped step): each Newton solve has its 25 iterations, the
+# multiplier updates of a step are not counted against them (before, the
+# fixed-step run stopped at t = 0.55, the adaptive one after 28 cut-backs
+# at 1.5e-6)
+for mode in ("fixed", "adjustTimeStep"):
+    shipped = bc.prepare("lineContact/twistTwoBeams2pi",
+                         "twist2pi_almShipped_" + mode)
+    law(shipped, "law augmentedLagrangian; penalty 1000; gapTolerance 1e-6;")
+    if mode == "adjustTimeStep":
+        path = os.path.join(shipped, "system", "controlDict")
+        text = open(path).read()
+        assert "\ndeltaT" in text
+        open(path, "w").write(text.replace(
+            "\ndeltaT", "\nadjustTimeStep yes;\nmaxDeltaT 0.05;\ndeltaT", 1))
+    bc.run(shipped)
+    summary = bc.table(shipped, "contactSummary.dat")
+    newton = bc.newton(shipped)
+    gmax = max(abs(r["gap"]) for r in bc.contacts(shipped))
+    check(abs(summary["time"][-1] - 1) < 1e-9 and gmax < 1e-5,
+          "2 pi, augmented Lagrangian, shipped newton settings, %s: reached"
+          " t = %g in %d steps (%d cut-backs), %d Newton iterations, largest"
+          " |g| %.3g m (limit 1e-5 m)"
+          % (mode, summary["time"][-1], len(newton["iterations"]),
+             int(sum(newton["cutBacks"])), int(sum(newton["iterations"])),
+             gmax))
 check.done()
