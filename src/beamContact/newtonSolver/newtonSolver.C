@@ -164,42 +164,6 @@ bool Foam::newtonSolver::converged
 }
 
 
-Foam::string Foam::newtonSolver::residualTest() const
-{
-    OStringStream os;
-    os  << "|R| = " << residual_;
-    if (residualTolerance_ > 0)
-    {
-        os  << " against residualTolerance " << residualTolerance_;
-    }
-    if (relativeTolerance_ > 0)
-    {
-        os  << (residualTolerance_ > 0 ? ", or" : " against")
-            << " relativeTolerance " << relativeTolerance_ << " of the"
-            << " force scale";
-    }
-    return os.str();
-}
-
-
-Foam::string Foam::newtonSolver::correctionTest() const
-{
-    OStringStream os;
-    os  << "|phi| = " << correction_;
-    if (correctionTolerance_ > 0)
-    {
-        os  << " against correctionTolerance " << correctionTolerance_;
-    }
-    else
-    {
-        os  << " against relativeTolerance " << relativeTolerance_
-            << " of the longest beam " << Lmax_ << " m (|dw|) and 1 rad"
-            << " (|dpsi|)";
-    }
-    return os.str();
-}
-
-
 void Foam::newtonSolver::start(const beamModel& model)
 {
     iterations_ = 0;
@@ -302,26 +266,7 @@ bool Foam::newtonSolver::solve
             return false;
         }
 
-        // Six digits, whatever the writePrecision of the output
-        const label precision = Info().precision(6);
-        Info<< "    Newton iteration " << iterations_
-            << ": |R| = " << residual_
-            << ", |dw| = " << dwNorm
-            << ", |dpsi| = " << dpsiNorm << nl;
-
-        // The same as OpenFOAM's solver lines, for foamLog: logs/R_k,
-        // dw_k, dpsi_k hold iteration k + 1 of each time (initial and
-        // final residual both the norm; No Iterations the iteration)
-        const char* const names[3] = {"R", "dw", "dpsi"};
-        const scalar values[3] = {residual_, dwNorm, dpsiNorm};
-        for (label i = 0; i < 3; ++i)
-        {
-            Info<< "    Newton:  Solving for " << names[i]
-                << ", Initial residual = " << values[i]
-                << ", Final residual = " << values[i]
-                << ", No Iterations " << iterations_ << nl;
-        }
-        Info().precision(precision);
+        logIteration(dwNorm, dpsiNorm);
 
         endsConverged_ = true;
         if (converged(small, dwNorm, dpsiNorm, Lmax_))
@@ -352,69 +297,6 @@ bool Foam::newtonSolver::contactChanged(beamModel& model)
     const bool changed = model.contactChanged(*linearSolver_, system_);
     assemblyTime_ += timer_.timeIncrement();
     return changed;
-}
-
-
-Foam::string Foam::newtonSolver::failure(const word& time) const
-{
-    OStringStream os;
-    if
-    (
-        (diverged_ || singular_)
-     && !(residual_ < 1e150 && std::isfinite(correction_))
-    )
-    {
-        os  << "Overflow at time " << time << ", Newton iteration "
-            << iterations_ << " (|R| = " << residual_ << ", |phi| = "
-            << correction_ << "). Are the loads and prescribed values"
-            << " within the range of floating-point numbers (units?)";
-    }
-    else if (diverged_)
-    {
-        os  << "Newton did not converge at time " << time
-            << ": it diverged at iteration " << iterations_ << " (|R| = "
-            << residual_ << ", |phi| = " << correction_ << ").";
-    }
-    else if (singular_)
-    {
-        os  << "Singular linear system at time " << time
-            << ", Newton iteration " << iterations_ << " (|R| = "
-            << residual_ << "). Is every beam held against rigid-body"
-            << " motion (prescribed displacement and rotation at an end)?";
-    }
-    else
-    {
-        os  << "Newton did not converge at time " << time << " within "
-            << maxIterations_ << " iterations of a Newton solve (iteration "
-            << iterations_ << " of the step, last |R| = " << residual_
-            << ", |phi| = " << correction_ << "): ";
-        if (!endsConverged_)
-        {
-            os  << "the rotation of an end under its moment did not"
-                << " converge.";
-        }
-        else if (!residualSmall_)
-        {
-            os  << "the residual test failed (" << residualTest().c_str()
-                << ")";
-            if (correction_ < 1e-12*max(Lmax_, scalar(1)))
-            {
-                os  << ", while the corrections are at round-off: |R| has"
-                    << " reached its round-off floor, about " << floor_
-                    << ". Raise residualTolerance above it, or use"
-                    << " relativeTolerance (relative to the beams' forces)";
-            }
-            os  << ".";
-        }
-        else
-        {
-            os  << "the correction test failed (" << correctionTest().c_str()
-                << ").";
-        }
-        os  << " Smaller steps (deltaT, or adjustTimeStep yes) help a step"
-            << " that is too nonlinear.";
-    }
-    return os.str();
 }
 
 

@@ -79,6 +79,7 @@ Usage
 
 SourceFiles
     newtonSolver.C
+    newtonSolverIO.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -166,6 +167,10 @@ class newtonSolver
             const beamSystem& system,
             const scalar Lmax
         ) const;
+
+        //- Log the iteration: "Newton iteration i: |R| = .., |dw| = ..,
+        //- |dpsi| = .." and the same as foamLog's solver lines
+        void logIteration(const scalar dwNorm, const scalar dpsiNorm) const;
 
         //- The residual and the correction test with their numbers
         string residualTest() const;

@@ -67,4 +67,48 @@ Foam::label Foam::beamToBeamContact::nActive() const
 }
 
 
+bool Foam::beamToBeamContact::holds(const label bi) const
+{
+    return settings_.paired(bi);
+}
+
+
+bool Foam::beamToBeamContact::everyIteration() const
+{
+    return settings_.everyIteration();
+}
+
+
+Foam::scalar Foam::beamToBeamContact::searchTime() const
+{
+    return searchTime_;
+}
+
+
+void Foam::beamToBeamContact::addCellValues
+(
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    sumCellValues(force, gap, false);
+}
+
+
+bool Foam::beamToBeamContact::lineContact() const
+{
+    return settings_.line();
+}
+
+
+void Foam::beamToBeamContact::addLineValues
+(
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    sumCellValues(force, gap, true);
+}
+
+
 // ************************************************************************* //

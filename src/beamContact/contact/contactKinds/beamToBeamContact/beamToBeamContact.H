@@ -19,11 +19,9 @@ Description
     search, active set, constraint law, contributions to the beamSystem,
     multipliers, pass-through detection and output.
 
-    Tracked pairs: every closest-point pair (s on beam A, u on beam B)
-    whose gap is below searchDistance. Each keeps its closest points from
-    iterate to iterate (Newton from the last ones, so a sliding contact is
-    followed), the normal of the last converged step (its side: the gap
-    is signed), its multiplier and whether it is active.
+    Tracked pairs (contactPair): the closest-point pairs (s on A, u on B)
+    with a gap below searchDistance, their closest points followed from
+    iterate to iterate, the side of the last converged step, multiplier.
 
     Active set. With search everyStep, the search runs once after the
     first (predictor) Newton iteration of a step and adds the pairs that
@@ -43,15 +41,14 @@ Description
     the cells whose centres they are; those on an end node to the end cell
     with the moment (r_b - r_C) x F_i (beam::endNode).
 
-    Pass-through: a converged step that leaves a tracked pair with its
-    centrelines on the other side of the normal of the last step, or in
-    which a new contact was found deeper than the smaller radius, fails.
+    Pass-through (failure): a tracked pair on the other side of its last
+    normal, a new contact deeper than the smaller radius, or crossing
+    segments whose sides changed within the step (the sweep).
 
 Usage
-    The entries of contact { ... } (contactSettings.H). Output: its rows
-    of contacts.dat (types point and line), its part of contactForce,
-    contactGap and the lineForce files, and per written time
-    <time>/uniform/contactState (the tracked pairs, for restarts).
+    The entries of contact { ... } (contactSettings.H). Output: rows of
+    types point and line in contacts.dat, contactForce, contactGap, the
+    lineForce files, <time>/uniform/contactState (restarts).
 
 SourceFiles
     beamToBeamContact.C
@@ -304,9 +301,8 @@ class beamToBeamContact
         //- The smaller radius of the beams of pair p
         scalar smallerRadius(const contactPair& p) const;
 
-        //- Empty, or the message of two crossing beams that passed through
-        //- each other within the step, from the last converged centrelines
-        //- to the current ones, where no tracked contact was
+        //- Empty, or the message of crossing beams that passed through
+        //- each other unseen within the step (beamToBeamContactSweep.C)
         string sweptPassThrough(const scalar t) const;
 
         //- "beams A and B" (or "beam A (self-contact)"), and the cells of
@@ -335,15 +331,9 @@ public:
     // Member Functions (of a contactKind: contactKind.H)
 
         //- A beam paired with another (self-contact does not hold it)
-        bool holds(const label bi) const
-        {
-            return settings_.paired(bi);
-        }
+        bool holds(const label bi) const;
 
-        bool everyIteration() const
-        {
-            return settings_.everyIteration();
-        }
+        bool everyIteration() const;
 
         //- Centrelines and closest points of the current state (t unused)
         void evaluate(const scalar t);
@@ -377,27 +367,15 @@ public:
 
         label nActive() const;
 
-        scalar searchTime() const
-        {
-            return searchTime_;
-        }
+        scalar searchTime() const;
 
-        void addCellValues(vectorField& force, scalarField& gap) const
-        {
-            sumCellValues(force, gap, false);
-        }
+        void addCellValues(vectorField& force, scalarField& gap) const;
 
-        bool lineContact() const
-        {
-            return settings_.line();
-        }
+        bool lineContact() const;
 
         //- (The node forces of the line contacts, the smallest gaps of
         //- their slave cells)
-        void addLineValues(vectorField& force, scalarField& gap) const
-        {
-            sumCellValues(force, gap, true);
-        }
+        void addLineValues(vectorField& force, scalarField& gap) const;
 
         void writeRows(const Time& runTime, contactTable& rows) const;
 
