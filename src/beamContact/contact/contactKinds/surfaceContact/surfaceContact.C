@@ -250,8 +250,10 @@ bool Foam::surfaceContact::updateActiveSet(const bool release)
             const bool byLaw = L.active(p.gap, p.lambda);
             if (!p.active && byLaw && !(release && p.switched))
             {
+                // (an iteration's update keeps the flag of a check at
+                // convergence: the pair is not released again in the step)
                 p.active = true;
-                p.switched = release;
+                p.switched = p.switched || release;
                 changed = true;
             }
             else if (release && p.active && !byLaw && !p.switched)
