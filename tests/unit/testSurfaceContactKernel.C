@@ -22,9 +22,9 @@ Description
     within searchDistance with g > 0 tracked (a crossing of the surface
     is then a pass-through of a tracked pair) and inactive, one beyond it
     untracked, a penetrating one switched on; a pulling pair kept by
-    updateActiveSet(false), released once by updateActiveSet(true), and
-    in the same step neither switched back on nor released again (the
-    cycling guard: the switched flag, reset by storeState only).
+    updateActiveSet(false), released once by updateActiveSet(true),
+    switched on again when it penetrates, and not released again in the
+    step (the cycling guard: the switched flag, reset by storeState only).
 
 \*---------------------------------------------------------------------------*/
 
@@ -371,17 +371,15 @@ TEST_CASE("surfaceContact: active set and cycling guard",
     CHECK(sys->Rn()[6] == vector::zero);
     CHECK(!sc.updateActiveSet(true));
 
-    // Back into the plane in the same step: a check at convergence does
-    // not switch it back (it has switched once in this step)
+    // Back into the plane in the same step: a penetrating pair is always
+    // switched on (as beam-beam contact), also by a check at convergence
     setHeight(b, 6, 0.008);
     sc.evaluate(0);
-    CHECK(!sc.updateActiveSet(true));
-    CHECK(sc.nActive() == 0);
-
-    // An iteration's update switches it on; lifted again, the check at
-    // convergence does not release it a second time in the step
-    CHECK(sc.updateActiveSet(false));
+    CHECK(sc.updateActiveSet(true));
     CHECK(sc.nActive() == 1);
+
+    // Lifted again, the check at convergence does not release it a second
+    // time in the step
     setHeight(b, 6, 0.012);
     sc.evaluate(0);
     CHECK(!sc.updateActiveSet(true));

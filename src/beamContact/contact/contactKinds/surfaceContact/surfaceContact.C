@@ -248,7 +248,10 @@ bool Foam::surfaceContact::updateActiveSet(const bool release)
         if (p.valid)
         {
             const bool byLaw = L.active(p.gap, p.lambda);
-            if (!p.active && byLaw && !(release && p.switched))
+            // A penetrating pair is always switched on; a pair switched
+            // on or off by a check at convergence is not released again
+            // in the step (the set cannot cycle), as for beam-beam contact
+            if (!p.active && byLaw)
             {
                 // (an iteration's update keeps the flag of a check at
                 // convergence: the pair is not released again in the step)
