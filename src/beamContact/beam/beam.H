@@ -45,6 +45,7 @@ Usage
 
 SourceFiles
     beam.C
+    beamFaces.C
     beamEnds.C
     beamSupports.C
 
