@@ -92,6 +92,60 @@ public:
         vector dwPrescribed, dpsiPrescribed;
     };
 
+    //- Node j = 0 .. nCells + 1 of the beam's chain (the start end node,
+    //- the cell centres, the end node: the nodes of its Hermite
+    //- centreline) and how it moves with the unknowns of its cell
+    struct nodeMap
+    {
+        //- Position and tangent director Lambda E1
+        vector r, t;
+
+        //- Cell of the node (global numbering) and its end (0 = start,
+        //- 1 = end; -1 for a cell centre)
+        label cell, end;
+
+        //- d(dw_j)/d(dw_C), d(dw_j)/d(dpsi_C), d(dpsi_j)/d(dpsi_C): I, 0, I
+        //- for a cell centre, Gww, Gwpsi, Gpsipsi for an end node
+        tensor Pw, Ppsi, Qpsi;
+
+        //- The moment arm r_j - r_C (zero for a cell centre)
+        vector arm;
+
+        //- Predictor only: the change of a prescribed end node still to
+        //- be applied (zero otherwise)
+        vector dwPrescribed, dpsiPrescribed;
+
+        //- Is the node an end node?
+        bool isEnd() const
+        {
+            return end >= 0;
+        }
+
+        //- The derivatives dw, dpsi with respect to the cell's unknowns
+        //- of a quantity whose derivatives with respect to the node's
+        //- position and rotation are Dw, Dpsi (the chain rule):
+        //- dw = Dw Pw, dpsi = Dw Ppsi + Dpsi Qpsi
+        template<class Type>
+        void chain
+        (
+            const Type& Dw,
+            const Type& Dpsi,
+            Type& dw,
+            Type& dpsi
+        ) const
+        {
+            dw = (Dw & Pw);
+            dpsi = (Dw & Ppsi) + (Dpsi & Qpsi);
+        }
+
+        //- The moment about the cell centre of a force F and couple C on
+        //- the node: (r_j - r_C) x F + C
+        vector moment(const vector& F, const vector& C) const
+        {
+            return (arm ^ F) + C;
+        }
+    };
+
     //- Largest nCells of a beam (a mesh within memory: about 3 kB a cell)
     static constexpr label maxCells = 1000000;
 
@@ -319,6 +373,16 @@ public:
             {
                 return faces_;
             }
+
+            //- Number of nodes, nCells + 2
+            label nNodes() const
+            {
+                return nCells_ + 2;
+            }
+
+            //- Node j (0 .. nCells + 1) of the current state and its map
+            //- into the system (beamEnds.C)
+            nodeMap node(const label j) const;
 
 
         // State

@@ -38,21 +38,13 @@ Foam::hermiteCentreline::hermiteCentreline(const beam& b)
 
 void Foam::hermiteCentreline::update(const beam& b)
 {
-    p_[0] = b.end(0).r;
-    for (label i = 0; i < nCells_; ++i)
+    // The beam's nodes: positions and tangent directors Lambda E1
+    for (label j = 0; j < b.nNodes(); ++j)
     {
-        p_[i + 1] = b.r0()[i] + b.w()[i];
+        const beam::nodeMap n = b.node(j);
+        p_[j] = n.r;
+        m_[j] = n.t;
     }
-    p_[nCells_ + 1] = b.end(1).r;
-
-    // Tangent directors Lambda E1 (first column)
-    const vector E1(1, 0, 0);
-    m_[0] = b.end(0).Lambda & E1;
-    forAll(b.Lambda(), i)
-    {
-        m_[i + 1] = b.Lambda()[i] & E1;
-    }
-    m_[nCells_ + 1] = b.end(1).Lambda & E1;
 }
 
 
