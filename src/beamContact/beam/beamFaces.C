@@ -34,50 +34,38 @@ void Foam::beam::addFace
     // the face's own blocks are those of an interior face)
     const bool fold = jac && (cellL < 0 || cellR < 0);
     FixedList<FixedList<tensor, 4>, 3> folded;
+    vector dn0(Zero), dm0(Zero), drxn0(Zero);
     if (fold)
     {
         folded = {f.dn, f.dm, f.drxn};
-    }
-    const FixedList<tensor, 4>& dn = fold ? folded[0] : f.dn;
-    const FixedList<tensor, 4>& dm = fold ? folded[1] : f.dm;
-    const FixedList<tensor, 4>& drxn = fold ? folded[2] : f.drxn;
 
-    if (jac && cellL < 0)
-    {
-        const endNode& b = end_[0];
-        for (FixedList<tensor, 4>& D : folded)
-        {
-            D[beamFace::psiR] +=
-                (D[beamFace::wL] & b.Gwpsi) + (D[beamFace::psiL] & b.Gpsipsi);
-            D[beamFace::wR] += (D[beamFace::wL] & b.Gww);
-        }
-    }
-    if (jac && cellR < 0)
-    {
-        const endNode& b = end_[1];
-        for (FixedList<tensor, 4>& D : folded)
-        {
-            D[beamFace::psiL] +=
-                (D[beamFace::wR] & b.Gwpsi) + (D[beamFace::psiR] & b.Gpsipsi);
-            D[beamFace::wL] += (D[beamFace::wR] & b.Gww);
-        }
-    }
-
-    // Predictor: the change of prescribed end values, linearised with the
-    // face blocks of the end node (before they are folded into the cell)
-    vector dn0(Zero), dm0(Zero), drxn0(Zero);
-    if (jac && (cellL < 0 || cellR < 0))
-    {
+        // The end node's columns (w, p) and its cell's (wC, pC)
         const bool startEnd = (cellL < 0);
-        const endNode& b = end_[startEnd ? 0 : 1];
+        const nodeMap b = node(startEnd ? 0 : nCells_ + 1);
         const label w = startEnd ? beamFace::wL : beamFace::wR;
         const label p = startEnd ? beamFace::psiL : beamFace::psiR;
+        const label wC = startEnd ? beamFace::wR : beamFace::wL;
+        const label pC = startEnd ? beamFace::psiR : beamFace::psiL;
+        for (FixedList<tensor, 4>& D : folded)
+        {
+            tensor dw, dpsi;
+            b.chain(D[w], D[p], dw, dpsi);
+            D[pC] += dpsi;
+            D[wC] += dw;
+        }
+
+        // Predictor: the change of prescribed end values, linearised with
+        // the face blocks of the end node (before they are folded into the
+        // cell)
         const vector& dwb = b.dwPrescribed;
         const vector& dpsib = b.dpsiPrescribed;
         dn0 = (f.dn[w] & dwb) + (f.dn[p] & dpsib);
         dm0 = (f.dm[w] & dwb) + (f.dm[p] & dpsib);
         drxn0 = (f.drxn[w] & dwb) + (f.drxn[p] & dpsib);
     }
+    const FixedList<tensor, 4>& dn = fold ? folded[0] : f.dn;
+    const FixedList<tensor, 4>& dm = fold ? folded[1] : f.dm;
+    const FixedList<tensor, 4>& drxn = fold ? folded[2] : f.drxn;
 
     const label rows[2] = {cellL, cellR};
     const scalar signs[2] = {1, -1};
