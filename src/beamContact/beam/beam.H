@@ -48,6 +48,7 @@ SourceFiles
     beamFaces.C
     beamEnds.C
     beamSupports.C
+    beamTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -441,12 +442,39 @@ public:
 
             //- Cell force and moment resultants (mean of the two faces)
             void cellResultants(vectorField& n, vectorField& m) const;
+
+            //- Add a force F and couple C on node r to the system: F and
+            //- r.moment(F, C) to the residual of its cell and, with jac,
+            //- the blocks of that row from the derivatives dFC[m] (Fp,
+            //- Fpsi, Cp, Cpsi: of F and C w.r.t. the position and the
+            //- rotation of node nodes[m], m < nNodes) through the nodes'
+            //- maps, the change of the arm of an end node r and, in the
+            //- predictor, the prescribed change of the nodes, linearised
+            //- (beamTemplates.C)
+            template<class NodeList, class BlockList>
+            static void addNodeLoad
+            (
+                beamSystem& system,
+                const nodeMap& r,
+                const vector& F,
+                const vector& C,
+                const NodeList& nodes,
+                const BlockList& dFC,
+                const label nNodes,
+                const bool jac
+            );
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "beamTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -95,16 +95,6 @@ class beamToBeamContact
 :
     public contactKind
 {
-    //- A kernel node in the system: its cell, end (or -1), the derivatives
-    //- of its position (Pw, Ppsi) and rotation (Qpsi) with respect to the
-    //- cell's unknowns and the arm r_b - r_C of an end node (else 0)
-    struct nodeMap
-    {
-        label cell, end;
-        tensor Pw, Ppsi, Qpsi;
-        vector arm;
-    };
-
     //- Nested updates of a step that switch contacts
     static const label switchingUpdates = 4;
 
@@ -171,11 +161,12 @@ class beamToBeamContact
         //- Add the node forces of pair i to the system
         void addPair(const label i, beamSystem& system, const bool jac);
 
-        //- The system maps of the nodes of the kernel of pair i
+        //- The nodes of the kernel of pair i and their maps into the
+        //- system (beam::node)
         void nodeMaps
         (
             const label i,
-            FixedList<nodeMap, pointContact::maxNodes>& maps
+            FixedList<beam::nodeMap, pointContact::maxNodes>& maps
         ) const;
 
         //- Nested update: the multiplier stencil of the contacts due
@@ -223,15 +214,6 @@ class beamToBeamContact
         //- The beams' stiffness against the gap of pair i at the shortest
         //- wave of the slave cells (N/m^2 for line, N/m for point contact)
         scalar shortWaveStiffness(const label i) const;
-
-        //- Node j of beam bi: its cell, and for end nodes the end (else -1)
-        void node
-        (
-            const label bi,
-            const label j,
-            label& cell,
-            label& end
-        ) const;
 
         //- Are p and q the same contact (same beams, points within 1e-6
         //- of a cell length; a point contact of a beam with itself also

@@ -60,20 +60,6 @@ void Foam::beamToBeamContact::evaluatePair(const label i)
 }
 
 
-void Foam::beamToBeamContact::node
-(
-    const label bi,
-    const label j,
-    label& cell,
-    label& end
-) const
-{
-    const beam& b = beams_[bi];
-    end = (j == 0) ? 0 : (j == b.nCells() + 1 ? 1 : -1);
-    cell = b.start() + min(max(j - 1, 0), b.nCells() - 1);
-}
-
-
 void Foam::beamToBeamContact::addPair
 (
     const label i,
@@ -95,85 +81,15 @@ void Foam::beamToBeamContact::addPair
         nRows
     );
 
-    FixedList<nodeMap, pointContact::maxNodes> map;
+    FixedList<beam::nodeMap, pointContact::maxNodes> map;
     nodeMaps(i, map);
-
-    // Predictor (first iteration): the change of a prescribed end node
-    // still to be applied, linearised as the beam faces do
-    FixedList<vector, pointContact::maxNodes> dwPre, dpsiPre;
-    bool predictor = false;
-    for (label n = 0; n < k.nNodes; ++n)
-    {
-        dwPre[n] = Zero;
-        dpsiPre[n] = Zero;
-        if (map[n].end >= 0)
-        {
-            const bool onA = (n < k.a.size);
-            const beam& b = beams_[onA ? p.beamA : p.beamB];
-            dwPre[n] = b.end(map[n].end).dwPrescribed;
-            dpsiPre[n] = b.end(map[n].end).dpsiPrescribed;
-            predictor =
-                predictor || (magSqr(dwPre[n]) + magSqr(dpsiPre[n]) > 0);
-        }
-    }
-
     for (label n = 0; n < nRows; ++n)
     {
-        const nodeMap& r = map[n];
-        const vector& Fn = k.Fnode[n];
-        system.addResidual(r.cell, Fn, (r.arm ^ Fn) + k.Cnode[n]);
-        if (jac && predictor)
-        {
-            vector dF(Zero), dC(Zero);
-            for (label m = 0; m < k.nNodes; ++m)
-            {
-                const pointContact::nodeBlock& K = k.dNode[n][m];
-                dF += (K.Fp & dwPre[m]) + (K.Fpsi & dpsiPre[m]);
-                dC += (K.Cp & dwPre[m]) + (K.Cpsi & dpsiPre[m]);
-            }
-            system.addResidual
-            (
-                r.cell,
-                dF,
-                (r.arm ^ dF) + (dwPre[n] ^ Fn) + dC
-            );
-        }
-        if (!jac)
-        {
-            continue;
-        }
-        // Interior nodes move with their cell (Pw = Qpsi = I, Ppsi = 0,
-        // no arm): their blocks are the kernel's
-        const bool endRow = (r.end >= 0);
-        const tensor armx(rotation::spin(r.arm));
-        for (label m = 0; m < k.nNodes; ++m)
-        {
-            const pointContact::nodeBlock& K = k.dNode[n][m];
-            const nodeMap& c = map[m];
-            beamSystem::block& B = system(r.cell, c.cell);
-            if (c.end < 0 && !endRow)
-            {
-                B.nw += K.Fp;
-                B.npsi += K.Fpsi;
-                B.mw += K.Cp;
-                B.mpsi += K.Cpsi;
-                continue;
-            }
-            const tensor dFw = K.Fp & c.Pw;
-            const tensor dFpsi = (K.Fp & c.Ppsi) + (K.Fpsi & c.Qpsi);
-            B.nw += dFw;
-            B.npsi += dFpsi;
-            B.mw += (armx & dFw) + (K.Cp & c.Pw);
-            B.mpsi += (armx & dFpsi) + (K.Cp & c.Ppsi) + (K.Cpsi & c.Qpsi);
-        }
-        if (r.end >= 0)
-        {
-            // d(arm) = (Gww - I) dw_C + Gwpsi dpsi_C
-            const tensor Fx(rotation::spin(Fn));
-            beamSystem::block& B = system(r.cell, r.cell);
-            B.mw -= Fx & (r.Pw - tensor::I);
-            B.mpsi -= Fx & r.Ppsi;
-        }
+        beam::addNodeLoad
+        (
+            system, map[n], k.Fnode[n], k.Cnode[n], map, k.dNode[n],
+            k.nNodes, jac
+        );
     }
 }
 
@@ -181,7 +97,7 @@ void Foam::beamToBeamContact::addPair
 void Foam::beamToBeamContact::nodeMaps
 (
     const label i,
-    FixedList<nodeMap, pointContact::maxNodes>& map
+    FixedList<beam::nodeMap, pointContact::maxNodes>& map
 ) const
 {
     const contactPair& p = pairs_[i];
@@ -191,22 +107,7 @@ void Foam::beamToBeamContact::nodeMaps
         const bool onA = (n < k.a.size);
         const label bi = onA ? p.beamA : p.beamB;
         const label j = onA ? k.a.first + n : k.b.first + n - k.a.size;
-        nodeMap& r = map[n];
-        node(bi, j, r.cell, r.end);
-        r.Pw = tensor::I;
-        r.Ppsi = Zero;
-        r.Qpsi = tensor::I;
-        r.arm = Zero;
-        if (r.end >= 0)
-        {
-            const beam& b = beams_[bi];
-            const beam::endNode& e = b.end(r.end);
-            const label c = r.cell - b.start();
-            r.Pw = e.Gww;
-            r.Ppsi = e.Gwpsi;
-            r.Qpsi = e.Gpsipsi;
-            r.arm = e.r - (b.r0()[c] + b.w()[c]);
-        }
+        map[n] = beams_[bi].node(j);
     }
 }
 
@@ -219,15 +120,10 @@ Foam::label Foam::beamToBeamContact::nodeCell
 ) const
 {
     const bool onA = (n < k.a.size);
-    label c, e;
-    node
+    return beams_[onA ? p.beamA : p.beamB].node
     (
-        onA ? p.beamA : p.beamB,
-        onA ? k.a.first + n : k.b.first + n - k.a.size,
-        c,
-        e
-    );
-    return c;
+        onA ? k.a.first + n : k.b.first + n - k.a.size
+    ).cell;
 }
 
 

@@ -28,7 +28,7 @@ void Foam::beamToBeamContact::multiplierStencils
     multiplierStencil& S
 ) const
 {
-    FixedList<nodeMap, pointContact::maxNodes> map;
+    FixedList<beam::nodeMap, pointContact::maxNodes> map;
     FixedList<vector, pointContact::maxNodes> dgdp, dgdpsi;
     S.clear();
     for (const label i : due)
@@ -43,18 +43,15 @@ void Foam::beamToBeamContact::multiplierStencils
         {
             const vector Fn((LC*k.W[n])*k.d);
             const vector Cn((LC*k.T[n])*(k.t[n] ^ k.d));
-            S.addForce(map[n].cell, Fn, (map[n].arm ^ Fn) + Cn);
+            S.addForce(map[n].cell, Fn, map[n].moment(Fn, Cn));
         }
         for (label n = 0; n < k.nNodes; ++n)
         {
             // dg = dgdp . (Pw dw + Ppsi dpsi) + dgdpsi . Qpsi dpsi
-            const nodeMap& r = map[n];
-            S.addGap
-            (
-                r.cell,
-                dgdp[n] & r.Pw,
-                (dgdp[n] & r.Ppsi) + (dgdpsi[n] & r.Qpsi)
-            );
+            const beam::nodeMap& r = map[n];
+            vector dgdw, dgdpsiC;
+            r.chain(dgdp[n], dgdpsi[n], dgdw, dgdpsiC);
+            S.addGap(r.cell, dgdw, dgdpsiC);
         }
         S.endContact();
     }
