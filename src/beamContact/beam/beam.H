@@ -44,14 +44,19 @@ Usage
     \endtable
 
 SourceFiles
+    beamI.H
     beam.C
+    beamFaces.C
     beamEnds.C
     beamSupports.C
+    beamTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef beam_H
 #define beam_H
+
+#include "beamNodes.H"
 
 #include "beamCentreline.H"
 #include "beamSection.H"
@@ -78,18 +83,11 @@ class beam
 public:
 
     //- State of an end node and its derivative w.r.t. the end cell
-    struct endNode
-    {
-        vector r;
-        tensor Lambda;
+    typedef beamEndNode endNode;
 
-        //- d(dw_b)/d(dw_C), d(dw_b)/d(dpsi_C), d(dpsi_b)/d(dpsi_C)
-        tensor Gww, Gwpsi, Gpsipsi;
-
-        //- Predictor only: the change of the node from prescribed values
-        //- still to be applied (zero otherwise)
-        vector dwPrescribed, dpsiPrescribed;
-    };
+    //- Node j = 0 .. nCells + 1 of the beam's chain and how it moves with
+    //- the unknowns of its cell (beamNodes.H)
+    typedef beamNodeMap nodeMap;
 
     //- Largest nCells of a beam (a mesh within memory: about 3 kB a cell)
     static constexpr label maxCells = 1000000;
@@ -242,82 +240,47 @@ public:
             //- Did the end-node rotations of the last evaluation
             //- converge? (A state whose end moments are not met cannot
             //- be a converged Newton state)
-            bool endsConverged() const
-            {
-                return endsConverged_;
-            }
+            inline bool endsConverged() const;
 
-            const word& name() const
-            {
-                return name_;
-            }
+            inline const word& name() const;
 
-            label start() const
-            {
-                return start_;
-            }
+            inline label start() const;
 
-            label nCells() const
-            {
-                return nCells_;
-            }
+            inline label nCells() const;
 
-            scalar cellLength() const
-            {
-                return dL_;
-            }
+            inline scalar cellLength() const;
 
-            scalar length() const
-            {
-                return nCells_*dL_;
-            }
+            inline scalar length() const;
 
-            const beamSection& section() const
-            {
-                return section_;
-            }
+            inline const beamSection& section() const;
 
-            const vectorField& r0() const
-            {
-                return r0_;
-            }
+            inline const vectorField& r0() const;
 
-            const tensorField& Lambda0() const
-            {
-                return Lambda0_;
-            }
+            inline const tensorField& Lambda0() const;
 
-            const vectorField& w() const
-            {
-                return w_;
-            }
+            inline const vectorField& w() const;
 
-            const tensorField& Lambda() const
-            {
-                return Lambda_;
-            }
+            inline const tensorField& Lambda() const;
 
             //- End node (0 = start, 1 = end)
-            const endNode& end(const label e) const
-            {
-                return end_[e];
-            }
+            inline const endNode& end(const label e) const;
 
-            const vector& r0End(const label e) const
-            {
-                return r0End_[e];
-            }
+            inline const vector& r0End(const label e) const;
 
-            const tensor& Lambda0End(const label e) const
-            {
-                return Lambda0End_[e];
-            }
+            inline const tensor& Lambda0End(const label e) const;
 
             //- Evaluated faces
-            const List<beamFace>& faces() const
+            inline const List<beamFace>& faces() const;
+
+            //- Number of nodes, nCells + 2
+            label nNodes() const
             {
-                return faces_;
+                return nCells_ + 2;
             }
+
+            //- Node j (0 .. nCells + 1) of the current state and its map
+            //- into the system (beamEnds.C)
+            nodeMap node(const label j) const;
 
 
         // State
@@ -376,12 +339,43 @@ public:
 
             //- Cell force and moment resultants (mean of the two faces)
             void cellResultants(vectorField& n, vectorField& m) const;
+
+            //- Add a force F and couple C on node r to the system: F and
+            //- r.moment(F, C) to the residual of its cell and, with jac,
+            //- the blocks of that row from the derivatives dFC[m] (Fp,
+            //- Fpsi, Cp, Cpsi: of F and C w.r.t. the position and the
+            //- rotation of node nodes[m], m < nNodes) through the nodes'
+            //- maps, the change of the arm of an end node r and, in the
+            //- predictor, the prescribed change of the nodes, linearised
+            //- (beamTemplates.C)
+            template<class NodeList, class BlockList>
+            static void addNodeLoad
+            (
+                beamSystem& system,
+                const nodeMap& r,
+                const vector& F,
+                const vector& C,
+                const NodeList& nodes,
+                const BlockList& dFC,
+                const label nNodes,
+                const bool jac
+            );
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "beamI.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "beamTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
