@@ -11,6 +11,9 @@ a beam on a plane.
   keyword allowInitialOverlap; with 'allowInitialOverlap yes;' it runs
   and its log says that the overlap was accepted. A start 0.01 mm into
   beam1 (0.18 % of the radius, below the 1 % tolerance) runs.
+- beam2 started through beam1's axis with allowInitialOverlap yes: the
+  closest points are not defined; the stop names the beams, the cells and
+  the meeting centrelines (it was "Overflow ... (units?)").
 - a beam started 5 mm into a plane: the same stop, naming the beam and
   the surface.
 - the point penalty in the wrong units (1e3 instead of 1e8 N/m): the run
@@ -99,6 +102,16 @@ rc, log = solve(case)
 check(rc == 0 and "overlap at the start" not in log,
       "beam2 started 0.01 mm into beam1 (0.18 %% of R, tolerance 1 %%):"
       " exit %d" % rc)
+
+case = perpendicular("coincident", y=0.0, extra="allowInitialOverlap yes;",
+                     endTime=0.1)
+rc, log = solve(case)
+named = all(s in log for s in ("beams beam1 and beam2", "cell 13 of beam1",
+                               "are not defined", "centrelines meet"))
+check(rc == 1 and named and "Overflow" not in log and not written(case),
+      "beam2 started through beam1's axis (allowInitialOverlap yes): exit %d,"
+      " the message names the beams, the cells and the meeting centrelines"
+      " (not 'Overflow'): %s" % (rc, named))
 
 # 2. A beam started 5 mm into a plane
 case = bc.prepare("beams/simplySupported", "overlapSurface",

@@ -188,6 +188,10 @@ public:
         //- Print the largest contact penetration of the run
         void reportContact() const;
 
+        //- Empty, or why a contact's kernels are not defined (the cause of
+        //- a step whose residual is not finite)
+        string contactDiagnosis() const;
+
         //- Residual and (if jac) Jacobian of all beams and contacts at
         //- time t into system
         void assemble(beamSystem& system, const scalar t, const bool jac)

@@ -121,6 +121,12 @@ void Foam::beamModel::startContact(const dictionary& contactDict)
             continue;
         }
         k.updateActiveSet(true);
+        if (!k.diagnosis().empty())
+        {
+            FatalIOErrorInFunction(contactDict)
+                << "In dictionary " << contactDict.name() << ": "
+                << k.diagnosis().c_str() << nl << exit(FatalIOError);
+        }
         const string overlap(k.initialOverlap(initialOverlapFraction));
         if (overlap.empty())
         {
@@ -142,6 +148,19 @@ void Foam::beamModel::startContact(const dictionary& contactDict)
         Info<< "Initial overlap accepted (allowInitialOverlap yes): "
             << overlap.c_str() << nl << endl;
     }
+}
+
+
+Foam::string Foam::beamModel::contactDiagnosis() const
+{
+    for (const contactKind& k : contact_)
+    {
+        if (!k.diagnosis().empty())
+        {
+            return k.diagnosis();
+        }
+    }
+    return string();
 }
 
 

@@ -150,7 +150,12 @@ Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
     {
         if (!newton_.solve(model_, t, tPrevious))
         {
-            return newton_.failure(runTime_.timeName());
+            // The cause, where a contact names it, before Newton's symptom
+            const string cause(model_.contactDiagnosis());
+            return
+                cause.empty()
+              ? newton_.failure(runTime_.timeName())
+              : cause + ". (" + newton_.failure(runTime_.timeName()) + ")";
         }
         if (!newton_.contactChanged(model_))
         {

@@ -132,6 +132,10 @@ class beamToBeamContact
         //- current step (empty if none)
         string newTooDeep_;
 
+        //- Message of closest points not defined in the last evaluation
+        //- (centrelines that meet; empty if none)
+        string undefined_;
+
         //- Nested update: the linear solve of its step
         multiplierStep step_;
 
@@ -373,6 +377,11 @@ public:
         ) const;
 
         string initialOverlap(const scalar fraction) const;
+
+        string diagnosis() const
+        {
+            return undefined_;
+        }
 };
 
 

@@ -48,6 +48,19 @@ void Foam::beamToBeamContact::evaluatePair(const label i)
       ? (k.sinAngle() <= settings_.sinLineKeep())
       : (k.sinAngle() >= settings_.sinPointKeep());
 
+    // Centrelines that meet: the contact has no normal (named here, where
+    // it arises; the step's residual is not finite then)
+    if (!(k.dist > 1e-9*smallerRadius(p)) && undefined_.empty())
+    {
+        undefined_ =
+            "The closest points of " + pairName(p) + " (" + cells(p)
+          + ") are not defined: their centrelines meet (distance "
+          + Foam::name(k.dist) + " m), so the contact has no normal. Start"
+            " the beams apart (at least the sum of the radii between the"
+            " centrelines), or take smaller steps so that the search sees"
+            " them before they meet";
+    }
+
     // Self-contact: points slid within the exclusion length are
     // neighbours, no longer a contact (the pair is dropped)
     if (excluded(p.beamA, p.beamB, s, u))
@@ -159,6 +172,7 @@ void Foam::beamToBeamContact::evaluate(const scalar)
         curves_[bi].update(beams_[bi]);
     }
     kernels_.setSize(pairs_.size());
+    undefined_.clear();
     forAll(pairs_, i)
     {
         evaluatePair(i);

@@ -251,6 +251,14 @@ public:
             //- the beams (or the beam and the surface), the cells and the
             //- depth; empty if none
             virtual string initialOverlap(const scalar fraction) const = 0;
+
+            //- Empty, or why the kernels of the last evaluation are not
+            //- defined (centrelines that meet): the cause of a step whose
+            //- residual is not finite
+            virtual string diagnosis() const
+            {
+                return string();
+            }
 };
 
 
