@@ -27,7 +27,10 @@ a beam on a plane.
   gapTolerance 1e-9 m: the
   step whose updates are used up with a gap still open stops (exit 1),
   naming the pair and the keyword (before, it was accepted as a penalty
-  solution with a warning)."""
+  solution with a warning).
+- the line penalty in point units (1e8 N/m^2 on the 2 pi twist, 32 CVs)
+  is warned of at the start (more than 100 times the beams' short-wave
+  stiffness 6.3e5 N/m^2); the shipped 1000 N/m^2 is not."""
 
 import os
 import re
@@ -173,5 +176,24 @@ check(rc == 1 and used and "beams beam1 and beam2" in log,
       " 1e-9 m, maxUpdates 2: exit %d,"
       " the step stops naming the updates used up and the pair: %s"
       % (rc, used))
+
+# 5. A penalty far above the beams' short-wave stiffness (the line penalty
+# in point units on the 2 pi twist: Newton fails at t = 0.35)
+for penalty, warned in (("1e8", True), ("1000", False)):
+    case = bc.prepare("lineContact/twistTwoBeams2pi", "penaltyOrder_" + penalty,
+                      [("system/controlDict", "endTime", 0)])
+    path = os.path.join(case, "constant", "beamProperties")
+    text, n = re.subn(r"(lineToLine\s*\{[^}]*penalty\s+)[^;]*;",
+                      r"\g<1>%s;" % penalty, open(path).read())
+    assert n == 1
+    open(path, "w").write(text)
+    rc, log = solve(case)
+    m = re.search(r"The penalty [^ ]* N/m\^2 of lineToLine \(beams beam1 and"
+                  r" beam2\) is ([^ ]*) times", log)
+    check(rc == 0 and (m is not None) == warned,
+          "2 pi twist, line penalty %s N/m^2: warned at the start: %s%s"
+          " (expected %s)" % (penalty, m is not None,
+                              ", %.0f times the short-wave stiffness"
+                              % float(m.group(1)) if m else "", warned))
 
 check.done()

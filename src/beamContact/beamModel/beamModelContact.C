@@ -116,6 +116,7 @@ void Foam::beamModel::startContact(const dictionary& contactDict)
         contactDict.getOrDefault<Switch>("allowInitialOverlap", false);
     for (contactKind& k : contact_)
     {
+        k.checkPenalties();
         if (k.readState(mesh_.time()))
         {
             continue;

@@ -382,6 +382,8 @@ public:
         {
             return undefined_;
         }
+
+        void checkPenalties() const;
 };
 
 

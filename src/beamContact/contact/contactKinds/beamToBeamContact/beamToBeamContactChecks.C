@@ -178,4 +178,54 @@ Foam::string Foam::beamToBeamContact::initialOverlap
 }
 
 
+void Foam::beamToBeamContact::checkPenalties() const
+{
+    // Per kind, the pair of beams of the largest ratio of the penalty to
+    // their short-wave stiffness (the two beams in series; a point contact
+    // spreads over a cell length)
+    for (const bool line : {false, true})
+    {
+        if (!(line ? settings_.line() : settings_.point()))
+        {
+            continue;
+        }
+        scalar worst = GREAT;
+        label wa = -1, wb = -1;
+        forAll(beams_, a)
+        {
+            for (label b = a; b < beams_.size(); ++b)
+            {
+                if (!settings_.allowed(a, b))
+                {
+                    continue;
+                }
+                const scalar k =
+                    (line ? 1 : beams_[a].cellLength())
+                   /(
+                        1/contactKind::shortWaveStiffness(beams_[a])
+                      + 1/contactKind::shortWaveStiffness(beams_[b])
+                    );
+                if (k < worst)
+                {
+                    worst = k;
+                    wa = a;
+                    wb = b;
+                }
+            }
+        }
+        if (wa >= 0)
+        {
+            checkPenalty
+            (
+                settings_.law(line).penalty(),
+                worst,
+                line,
+                word(line ? "lineToLine" : "pointToPoint") + " (beams "
+              + beams_[wa].name() + " and " + beams_[wb].name() + ")"
+            );
+        }
+    }
+}
+
+
 // ************************************************************************* //

@@ -12,6 +12,7 @@ License
 
 #include "contactKind.H"
 #include "dictionaryChecks.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -73,6 +74,40 @@ void Foam::contactKind::checkCells
         << " 6 cells (README, Contact)." << nl
         << "Set its nCells to " << label(minCells) << " or more." << nl
         << exit(FatalIOError);
+}
+
+
+Foam::scalar Foam::contactKind::shortWaveStiffness(const beam& b)
+{
+    const scalar k = constant::mathematical::pi/b.cellLength();
+    const beamSection& S = b.section();
+    const scalar EI = min(S.CM().y(), S.CM().z());
+    const scalar GA = min(S.CN().y(), S.CN().z());
+    return 1/(1/(EI*pow4(k)) + 1/(GA*sqr(k)));
+}
+
+
+void Foam::contactKind::checkPenalty
+(
+    const scalar penalty,
+    const scalar k,
+    const bool line,
+    const string& what
+)
+{
+    if (penalty > 100*k)
+    {
+        WarningInFunction
+            << "The penalty " << penalty << (line ? " N/m^2" : " N/m")
+            << " of " << what.c_str() << " is " << penalty/k << " times the"
+            << " beams' stiffness against a gap that varies from cell to"
+            << " cell (" << k << (line ? " N/m^2" : " N/m") << ", their"
+            << " short-wave stiffness at the cell length): Newton may not"
+            << " converge. Is it in the right units (point contact N/m,"
+            << " line and surface contact N/m^2)? A penalty up to about "
+            << k << " keeps the contact within what the beams resolve"
+            << endl;
+    }
 }
 
 

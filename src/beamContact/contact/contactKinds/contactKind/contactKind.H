@@ -117,6 +117,24 @@ public:
 
     // Static Member Functions
 
+        //- The stiffness (per unit length, N/m^2) of a beam against a
+        //- load that varies from cell to cell: 1/(1/(EI k^4) + 1/(GA k^2)),
+        //- k = pi/h, h its cell length (the shortest wave the cells
+        //- resolve); a penalty far above it is stiffer than anything the
+        //- beam can resolve
+        static scalar shortWaveStiffness(const beam& b);
+
+        //- Warn if penalty (per unit length; point: per point, over a
+        //- cell length h) is more than 100 times the stiffness k of what
+        //- it acts on; what: the law's entry and the beams, for the message
+        static void checkPenalty
+        (
+            const scalar penalty,
+            const scalar k,
+            const bool line,
+            const string& what
+        );
+
         //- The searchDistance entry of the contact dictionary (> 0, m;
         //- default the largest radius)
         static scalar searchDistance
@@ -251,6 +269,11 @@ public:
             //- the beams (or the beam and the surface), the cells and the
             //- depth; empty if none
             virtual string initialOverlap(const scalar fraction) const = 0;
+
+            //- Warn of penalties far above the stiffness of the beams
+            //- (a penalty in the wrong units or of the wrong order)
+            virtual void checkPenalties() const
+            {}
 
             //- Empty, or why the kernels of the last evaluation are not
             //- defined (centrelines that meet): the cause of a step whose

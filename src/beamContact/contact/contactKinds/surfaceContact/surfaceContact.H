@@ -281,6 +281,8 @@ public:
         ) const;
 
         string initialOverlap(const scalar fraction) const;
+
+        void checkPenalties() const;
 };
 
 

@@ -192,4 +192,33 @@ Foam::string Foam::surfaceContact::initialOverlap(const scalar fraction) const
 }
 
 
+void Foam::surfaceContact::checkPenalties() const
+{
+    // Per surface, the softest of its beams
+    for (const rigidSurface& S : surfaces_)
+    {
+        scalar worst = GREAT;
+        label wb = -1;
+        forAll(beams_, bi)
+        {
+            if (S.touches(bi) && shortWaveStiffness(beams_[bi]) < worst)
+            {
+                worst = shortWaveStiffness(beams_[bi]);
+                wb = bi;
+            }
+        }
+        if (wb >= 0)
+        {
+            checkPenalty
+            (
+                S.law().penalty(),
+                worst,
+                true,
+                "surface " + S.name() + " (beam " + beams_[wb].name() + ")"
+            );
+        }
+    }
+}
+
+
 // ************************************************************************* //
