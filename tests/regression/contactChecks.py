@@ -30,7 +30,9 @@ a beam on a plane.
   solution with a warning).
 - the line penalty in point units (1e8 N/m^2 on the 2 pi twist, 32 CVs)
   is warned of at the start (more than 100 times the beams' short-wave
-  stiffness 6.3e5 N/m^2); the shipped 1000 N/m^2 is not."""
+  stiffness 6.3e5 N/m^2); the shipped 1000 N/m^2 is not.
+- per-pair line forces: with one partner, postProcessing/lineForce/<time>/
+  <beam>_<partner>.dat holds the rows of <beam>.dat."""
 
 import os
 import re
@@ -195,5 +197,21 @@ for penalty, warned in (("1e8", True), ("1000", False)):
           " (expected %s)" % (penalty, m is not None,
                               ", %.0f times the short-wave stiffness"
                               % float(m.group(1)) if m else "", warned))
+
+# 6. Per-pair line forces: with one partner, <beam>_<partner>.dat holds
+# the rows of <beam>.dat (the 2 pi twist at t = 0.1; the plane of 2.)
+case = bc.prepare("lineContact/twistTwoBeams2pi", "pairLineForce",
+                  [("system/controlDict", "endTime", 0.1),
+                   ("system/controlDict", "writeInterval", 2)])
+rc, log = solve(case)
+same = []
+for beam, partner in (("beam1", "beam2"), ("beam2", "beam1")):
+    d = os.path.join(case, "postProcessing", "lineForce", "0.1")
+    rows = [open(os.path.join(d, f)).read().split("\n")[1:]
+            for f in (beam + ".dat", "%s_%s.dat" % (beam, partner))]
+    same.append(rows[0] == rows[1] and len(rows[0]) > 30)
+check(rc == 0 and all(same),
+      "2 pi twist at t = 0.1: beam1_beam2.dat and beam2_beam1.dat hold the"
+      " rows of beam1.dat and beam2.dat (one partner each): %s" % same)
 
 check.done()

@@ -106,19 +106,61 @@ void Foam::contactOutput::writeLineForces(const Time& runTime) const
     mkDir(dir);
     for (const beam& b : beams_)
     {
-        OFstream os(dir/(b.name() + ".dat"));
-        os.precision(12);
-        os  << "# Line contact force (N/m) and gap (m; searchDistance where"
-            << " none) of beam " << b.name() << " at time "
-            << runTime.timeName() << ", s the reference arc length of the"
-            << " cell centre" << nl << "# s fx fy fz f gap" << nl;
-        for (label i = 0; i < b.nCells(); ++i)
+        writeLineForce(dir/(b.name() + ".dat"), b, force, gap, runTime, "");
+    }
+
+    // Per pair: the line force of the contacts of each beam with each of
+    // its partners (beams or surfaces), <beam>_<partner>.dat
+    forAll(beams_, bi)
+    {
+        for (const contactKind& k : kinds_)
         {
-            const label c = b.start() + i;
-            const vector f(force[c]/b.cellLength());
-            os  << (i + 0.5)*b.cellLength() << ' ' << f.x() << ' ' << f.y()
-                << ' ' << f.z() << ' ' << mag(f) << ' ' << gap[c] << nl;
+            for (const word& partner : k.linePartners(bi))
+            {
+                vectorField pairForce(beams_.nCells(), Zero);
+                scalarField pairGap(beams_.nCells(), noGap_);
+                k.addPairLineValues(bi, partner, pairForce, pairGap);
+                writeLineForce
+                (
+                    dir/(beams_[bi].name() + "_" + partner + ".dat"),
+                    beams_[bi],
+                    pairForce,
+                    pairGap,
+                    runTime,
+                    partner
+                );
+            }
         }
+    }
+}
+
+
+void Foam::contactOutput::writeLineForce
+(
+    const fileName& file,
+    const beam& b,
+    const vectorField& force,
+    const scalarField& gap,
+    const Time& runTime,
+    const word& partner
+)
+{
+    OFstream os(file);
+    os.precision(12);
+    os  << "# Line contact force (N/m) and gap (m; searchDistance where"
+        << " none) of beam " << b.name();
+    if (partner.size())
+    {
+        os  << " from its line contacts with " << partner;
+    }
+    os  << " at time " << runTime.timeName() << ", s the reference arc"
+        << " length of the cell centre" << nl << "# s fx fy fz f gap" << nl;
+    for (label i = 0; i < b.nCells(); ++i)
+    {
+        const label c = b.start() + i;
+        const vector f(force[c]/b.cellLength());
+        os  << (i + 0.5)*b.cellLength() << ' ' << f.x() << ' ' << f.y()
+            << ' ' << f.z() << ' ' << mag(f) << ' ' << gap[c] << nl;
     }
 }
 

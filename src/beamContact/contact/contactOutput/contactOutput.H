@@ -16,7 +16,10 @@ Description
     active contacts of every kind in postProcessing/<startTime>/contacts.dat
     and a summary line in contactSummary.dat; per written time the line
     force of all line-type contacts (beam-beam line contact and surfaces)
-    on every cell in postProcessing/lineForce/<time>/<beam>.dat.
+    on every cell in postProcessing/lineForce/<time>/<beam>.dat (f the
+    magnitude of the resultant of all of them on the cell), and per pair
+    in <beam>_<partner>.dat (its contacts with that beam or surface only:
+    the forces that integrate to the pair's force).
 
 SourceFiles
     contactOutput.C
@@ -53,6 +56,21 @@ class contactOutput
         //- Output files (opened at the first writeStep)
         autoPtr<OFstream> contactsFile_;
         autoPtr<OFstream> summaryFile_;
+
+
+    // Private Member Functions
+
+        //- Write the line force and gap of the cells of beam b to file
+        //- (of its contacts with partner, or of all if empty)
+        static void writeLineForce
+        (
+            const fileName& file,
+            const beam& b,
+            const vectorField& force,
+            const scalarField& gap,
+            const Time& runTime,
+            const word& partner
+        );
 
 
 public:

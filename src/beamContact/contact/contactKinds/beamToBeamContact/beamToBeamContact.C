@@ -111,4 +111,40 @@ void Foam::beamToBeamContact::addLineValues
 }
 
 
+Foam::wordList Foam::beamToBeamContact::linePartners(const label bi) const
+{
+    DynamicList<word> partners;
+    if (settings_.line())
+    {
+        forAll(beams_, bj)
+        {
+            if (settings_.allowed(bi, bj))
+            {
+                partners.append(beams_[bj].name());
+            }
+        }
+    }
+    return wordList(std::move(partners));
+}
+
+
+void Foam::beamToBeamContact::addPairLineValues
+(
+    const label bi,
+    const word& partner,
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    const label bj = beams_.names().find(partner);
+    if (bj >= 0)
+    {
+        sumCellValues
+        (
+            force, gap, true, labelPair(min(bi, bj), max(bi, bj))
+        );
+    }
+}
+
+
 // ************************************************************************* //

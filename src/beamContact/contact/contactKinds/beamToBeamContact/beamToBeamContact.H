@@ -270,7 +270,8 @@ class beamToBeamContact
         (
             vectorField& force,
             scalarField& gap,
-            const bool linesOnly
+            const bool linesOnly,
+            const labelPair& only = labelPair(-1, -1)
         ) const;
 
         //- Cell (global numbering) of node n of the kernel k of pair p
@@ -384,6 +385,16 @@ public:
         }
 
         void checkPenalties() const;
+
+        wordList linePartners(const label bi) const;
+
+        void addPairLineValues
+        (
+            const label bi,
+            const word& partner,
+            vectorField& force,
+            scalarField& gap
+        ) const;
 };
 
 

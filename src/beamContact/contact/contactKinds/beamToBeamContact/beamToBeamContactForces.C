@@ -196,13 +196,25 @@ void Foam::beamToBeamContact::sumCellValues
 (
     vectorField& force,
     scalarField& gap,
-    const bool linesOnly
+    const bool linesOnly,
+    const labelPair& only
 ) const
 {
     forAll(pairs_, i)
     {
         const contactPair& p = pairs_[i];
         if (!p.active || !p.valid || (linesOnly && !p.line))
+        {
+            continue;
+        }
+        if
+        (
+            only.first() >= 0
+         && (
+                min(p.beamA, p.beamB) != only.first()
+             || max(p.beamA, p.beamB) != only.second()
+            )
+        )
         {
             continue;
         }

@@ -233,6 +233,22 @@ public:
             scalarField& gap
         ) const = 0;
 
+        //- The partners (beams or surfaces) of beam bi in line contacts
+        virtual wordList linePartners(const label) const
+        {
+            return wordList();
+        }
+
+        //- addLineValues of the line contacts of beam bi with partner only
+        virtual void addPairLineValues
+        (
+            const label,
+            const word&,
+            vectorField&,
+            scalarField&
+        ) const
+        {}
+
         //- The rows of the active contacts in contacts.dat, and their
         //- part of the summary
         virtual void writeRows

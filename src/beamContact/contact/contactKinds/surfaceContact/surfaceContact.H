@@ -283,6 +283,16 @@ public:
         string initialOverlap(const scalar fraction) const;
 
         void checkPenalties() const;
+
+        wordList linePartners(const label bi) const;
+
+        void addPairLineValues
+        (
+            const label bi,
+            const word& partner,
+            vectorField& force,
+            scalarField& gap
+        ) const;
 };
 
 

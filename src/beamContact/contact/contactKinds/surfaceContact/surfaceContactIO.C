@@ -198,4 +198,42 @@ bool Foam::surfaceContact::readState(const Time& runTime)
 }
 
 
+Foam::wordList Foam::surfaceContact::linePartners(const label bi) const
+{
+    DynamicList<word> partners;
+    for (const rigidSurface& S : surfaces_)
+    {
+        if (S.touches(bi))
+        {
+            partners.append(S.name());
+        }
+    }
+    return wordList(std::move(partners));
+}
+
+
+void Foam::surfaceContact::addPairLineValues
+(
+    const label bi,
+    const word& partner,
+    vectorField& force,
+    scalarField& gap
+) const
+{
+    for (const pair& p : pairs_)
+    {
+        if
+        (
+            p.active && p.valid && p.beam == bi
+         && surfaces_[p.surface].name() == partner
+        )
+        {
+            const label c = beams_[p.beam].start() + p.cell;
+            force[c] += p.F;
+            gap[c] = min(gap[c], p.gap);
+        }
+    }
+}
+
+
 // ************************************************************************* //
