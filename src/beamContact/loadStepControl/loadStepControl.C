@@ -25,7 +25,7 @@ namespace
 const Foam::wordList controlKeywords
 {
     "minDeltaT", "cutBackFactor", "growthFactor", "easyIterations",
-    "maxRotationStep"
+    "maxRotationStep", "stopAtCriticalPoints"
 };
 
 //- A message on one line (for a comment line of newton.dat)
@@ -176,6 +176,96 @@ Foam::string Foam::loadStepControl::solveStep(const scalar tPrevious)
 }
 
 
+void Foam::loadStepControl::largestCompression
+(
+    word& beamName,
+    scalar& N
+) const
+{
+    beamName = word::null;
+    N = -GREAT;
+    vectorField n, m;
+    for (const beam& b : model_.beams())
+    {
+        b.cellResultants(n, m);
+        const tensorField& Lambda = b.Lambda();
+        forAll(n, i)
+        {
+            const scalar Ni = -(n[i] & (Lambda[i] & vector(1, 0, 0)));
+            if (Ni > N)
+            {
+                N = Ni;
+                beamName = b.name();
+            }
+        }
+    }
+}
+
+
+void Foam::loadStepControl::keepConvergedState()
+{
+    timeBefore_ = convergedTime_;
+    beamBefore_ = compressedBeam_;
+    compressionBefore_ = compression_;
+    contactsBefore_ = contacts_;
+    convergedTime_ = runTime_.value();
+    largestCompression(compressedBeam_, compression_);
+    contacts_ = model_.nActiveContacts();
+}
+
+
+Foam::string Foam::loadStepControl::criticalPoint()
+{
+    // Between states with different numbers of active contacts the
+    // tangent jumps (a contact's penalty and the geometric stiffness of its
+    // force come or go), and its sign may change with the jump rather than
+    // at a singular tangent: such a pair is not compared
+    const label sign = newton_.startSign();
+    if (!(sign*determinantSign_ < 0) || contacts_ != contactsBefore_)
+    {
+        if (sign != 0)
+        {
+            determinantSign_ = sign;
+        }
+        return string();
+    }
+
+    OStringStream os;
+    os  << "Critical point: the determinant of the tangent changed sign"
+        << " between the converged states of time "
+        << Time::timeName(timeBefore_) << " and "
+        << Time::timeName(convergedTime_) << ": the load path passed a"
+        << " point where the tangent is singular, a bifurcation (buckling)"
+        << " point or a limit (snap) point, and goes on along an unstable"
+        << " branch. ";
+    if (compression_ > 0)
+    {
+        os  << "Beam " << compressedBeam_ << " carries the largest"
+            << " compressive axial force, " << compression_ << " N at time "
+            << Time::timeName(convergedTime_);
+        if (compressionBefore_ > 0)
+        {
+            os  << " (beam " << beamBefore_ << ", " << compressionBefore_
+                << " N at time " << Time::timeName(timeBefore_) << ")";
+        }
+        os  << ": a buckling (bifurcation) point if that is the buckling"
+            << " load of the beam, else a snap (limit) point. ";
+    }
+    else
+    {
+        os  << "No beam is in axial compression: a snap (limit) point, or a"
+            << " lateral or torsional bifurcation. ";
+    }
+    os  << "What helps: a small imperfection (a small lateral load, or an"
+        << " initially curved centreline) that makes the path follow the"
+        << " buckled branch instead of the bifurcation, or dynamics"
+        << " (inertia) through a snap. To go on along the path regardless,"
+        << " set stopAtCriticalPoints no in the newton dictionary of"
+        << " system/fvSolution.";
+    return os.str();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
@@ -183,6 +273,7 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     runTime_(runTime),
     model_(model),
     newton_(newtonDict(model), model.beams().nCells(), controlKeywords),
+    stopAtCriticalPoints_(true),
     adjust_(false),
     maxDeltaT_(GREAT),
     minDeltaT_(0),
@@ -193,6 +284,15 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     writeInterval_(-1),
     nextDeltaT_(runTime.deltaTValue()),
     cutBacks_(0),
+    determinantSign_(0),
+    convergedTime_(runTime.value()),
+    compressedBeam_(),
+    compression_(0),
+    timeBefore_(runTime.value()),
+    beamBefore_(),
+    compressionBefore_(0),
+    contacts_(model.nActiveContacts()),
+    contactsBefore_(contacts_),
     completing_(false),
     log_(),
     outputTimer_(),
@@ -244,6 +344,21 @@ bool Foam::loadStepControl::loop()
         Info<< "Time = " << runTime_.timeName() << nl;
 
         const string why(solveStep(converged.value()));
+
+        // The step's predictor factorised the tangent at the last
+        // converged state: a critical point passed before it stops the
+        // run there (whether the step converged or not: a smaller step
+        // cannot undo it)
+        if (stopAtCriticalPoints_)
+        {
+            const string critical(criticalPoint());
+            if (!critical.empty())
+            {
+                static_cast<TimeState&>(runTime_) = converged;
+                model_.restoreState();
+                stop(critical);
+            }
+        }
         if (why.empty())
         {
             break;
@@ -281,6 +396,7 @@ bool Foam::loadStepControl::loop()
         << nl;
 
     model_.storeState();
+    keepConvergedState();
     log()
         << runTime_.value() << ' ' << newton_.iterations() << ' '
         << newton_.residual() << ' ' << newton_.correction() << ' '

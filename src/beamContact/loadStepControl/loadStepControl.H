@@ -39,6 +39,25 @@ Description
     prescribed end rotation by maxRotationStep or more is shortened before
     it is tried. Below minDeltaT the run stops.
 
+    The sign of the determinant of the tangent at each converged state
+    is read from the factors of the next step's first Newton iteration,
+    the predictor, which is assembled at that state (no extra
+    factorisation; a step converged by the predictor has no other). A
+    change between two consecutive converged states says that the load
+    path passed a critical point between them, where the tangent is
+    singular: a bifurcation (the buckling of a compressed beam) or a limit
+    point (a snap). The run stops at the later of the two states (no
+    cut-back: a smaller step cannot undo it), naming the time interval,
+    the beam with the largest compressive axial force and that force, and
+    what helps (a small imperfection to follow the buckled branch, or
+    dynamics). Not seen: an even number of eigenvalues crossing zero
+    together (a round section buckling in two planes at once, a double
+    eigenvalue, leaves the sign as it was), a critical point passed
+    in the last step of a run, and a change of sign between two states
+    with different numbers of active contacts (the tangent jumps with a
+    contact that comes or goes, and its sign may change with the jump:
+    such a pair is not compared). With stopAtCriticalPoints no the run goes
+    on along the path regardless.
     A run that stops writes the last converged state (unless that is the
     start time) and exits with a FatalError naming the cause.
 
@@ -73,6 +92,11 @@ Usage
         growthFactor   | step factor after an easy step (>= 1) | no      | 1.5
         easyIterations | Newton iterations to the first converged state of an easy step (> 0) | no | 6
         maxRotationStep | largest turn of a prescribed end rotation in a step (rad, < pi) | no | pi/4
+    \endtable
+    and, whatever adjustTimeStep:
+    \table
+        Property       | Description                          | Required | Default
+        stopAtCriticalPoints | stop where the sign of det of the tangent changes (switch) | no | yes
     \endtable
 
     Example:
@@ -134,6 +158,9 @@ class loadStepControl
 
         newtonSolver newton_;
 
+        //- Stop at a critical point passed (newton stopAtCriticalPoints)?
+        bool stopAtCriticalPoints_;
+
         //- adjustTimeStep and its entries
         bool adjust_;
         scalar maxDeltaT_;
@@ -152,6 +179,24 @@ class loadStepControl
 
         //- Cut-backs before the last step converged
         label cutBacks_;
+
+        //- Sign of the determinant of the tangent at the last converged
+        //- state whose sign is known (0: none yet)
+        label determinantSign_;
+
+        //- Time of the last converged state, the beam with the largest
+        //- compressive axial force there and that force (N, > 0 in
+        //- compression; 0 unknown), and the same for the state before
+        scalar convergedTime_;
+        word compressedBeam_;
+        scalar compression_;
+        scalar timeBefore_;
+        word beamBefore_;
+        scalar compressionBefore_;
+
+        //- Active contacts at the last converged state and the one before
+        label contacts_;
+        label contactsBefore_;
 
         //- The time written last is still marked incomplete: the function
         //- objects write their state into it at the next run()
@@ -172,6 +217,21 @@ class loadStepControl
 
         //- The newton dictionary of system/fvSolution
         static const dictionary& newtonDict(const beamModel& model);
+
+        //- The beam with the largest compressive axial force -n.d1 (over
+        //- its cells, d1 the cell's director Lambda E1) and that force
+        void largestCompression(word& beamName, scalar& N) const;
+
+        //- After a step converged: keep its time and largest compression
+        //- (and those of the state before)
+        void keepConvergedState();
+
+        //- After a step was tried: a message if the sign of the
+        //- determinant of the tangent at the last converged state (from
+        //- the step's predictor) differs from that of the state before
+        //- (a critical point passed between them), else empty; keeps the
+        //- sign
+        string criticalPoint();
 
         //- Read the adjustTimeStep entries; check a fixed deltaT
         void readControls();

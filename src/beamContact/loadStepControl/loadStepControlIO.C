@@ -46,6 +46,8 @@ void Foam::loadStepControl::readControls()
     const scalar dt = runTime_.deltaTValue();
 
     adjust_ = controlDict.getOrDefault<Switch>("adjustTimeStep", false);
+    stopAtCriticalPoints_ =
+        newtonDict(model_).getOrDefault<Switch>("stopAtCriticalPoints", true);
 
     if (!adjust_)
     {

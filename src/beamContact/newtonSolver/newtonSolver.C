@@ -53,6 +53,7 @@ Foam::newtonSolver::newtonSolver
     firstIterations_(0),
     residual_(0),
     correction_(0),
+    startSign_(0),
     singular_(false),
     diverged_(false),
     confirm_(false),
@@ -167,6 +168,7 @@ bool Foam::newtonSolver::converged
 void Foam::newtonSolver::start(const beamModel& model)
 {
     iterations_ = 0;
+    startSign_ = 0;
     singular_ = false;
     diverged_ = false;
     firstIterations_ = 0;
@@ -243,6 +245,10 @@ bool Foam::newtonSolver::solve
         else
         {
             solved = linearSolver_->solve(system_, dw_, dpsi_);
+            if (solved && iterations_ == 1)
+            {
+                startSign_ = linearSolver_->determinantSign();
+            }
         }
         solveTime_ += timer_.timeIncrement();
         if (!solved)

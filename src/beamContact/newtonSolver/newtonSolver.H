@@ -130,6 +130,10 @@ class newtonSolver
         scalar residual_;
         scalar correction_;
 
+        //- Sign of the determinant of the tangent of the step's first
+        //- iteration (0: unknown)
+        label startSign_;
+
         //- Did the last solve stop at a singular linear system?
         bool singular_;
 
@@ -254,6 +258,18 @@ public:
         bool singular() const
         {
             return singular_;
+        }
+
+        //- Sign of the determinant of the tangent at the state the step
+        //- started from (the last converged state), read from the
+        //- factors of the step's first iteration, the predictor, which is
+        //- assembled there; 0 if unknown (beamLinearSolver::
+        //- determinantSign). The iterations after it need not factorise
+        //- at the converged state of the step (a step converged by the
+        //- predictor and its confirmation has no other factorisation)
+        label startSign() const
+        {
+            return startSign_;
         }
 
         //- Why the last solve of the step at time failed, for the user

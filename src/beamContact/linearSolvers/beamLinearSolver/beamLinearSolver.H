@@ -110,6 +110,18 @@ public:
             List<vector>& dw,
             List<vector>& dpsi
         ) = 0;
+
+        //- Sign of the determinant of the matrix of the last successful
+        //- factorise() (1 or -1), read from its factors without
+        //- factorising again; 0 if unknown (no factors, a zero pivot, or
+        //- a solver that cannot tell, the default). A change of sign
+        //- between two converged states says that an odd number of
+        //- eigenvalues of the tangent crossed zero between them: the load
+        //- path passed a critical point (a bifurcation or a limit point)
+        virtual label determinantSign() const
+        {
+            return 0;
+        }
 };
 
 

@@ -159,6 +159,7 @@ Foam::beamLinearSolvers::blockLU::blockLU(const dictionary&)
     analysedEpoch_(-1),
     exact_(false),
     fellBack_(false),
+    factorised_(false),
     analyses_(0),
     rowUpdate_(denseBlocks::rowUpdateKernel())
 {}
@@ -170,6 +171,7 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
 {
     prepare(system);
     fellBack_ = false;
+    factorised_ = false;
     if (!factoriseBlocks(system))
     {
         if (!fallback_.valid())
@@ -186,6 +188,7 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
         fellBack_ = true;
         return fallback_->factorise(system);
     }
+    factorised_ = true;
     return true;
 }
 
@@ -225,6 +228,25 @@ void Foam::beamLinearSolvers::blockLU::solveAgain
         dw[order_[i]] = vector(xi[0], xi[1], xi[2]);
         dpsi[order_[i]] = vector(xi[3], xi[4], xi[5]);
     }
+}
+
+
+Foam::label Foam::beamLinearSolvers::blockLU::determinantSign() const
+{
+    if (fellBack_)
+    {
+        return fallback_->determinantSign();
+    }
+    if (!factorised_)
+    {
+        return 0;
+    }
+    label sign = 1;
+    forAll(diag_, i)
+    {
+        sign *= denseBlocks::determinantSign(&values_[36*diag_[i]]);
+    }
+    return sign;
 }
 
 

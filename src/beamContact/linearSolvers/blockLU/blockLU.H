@@ -112,6 +112,10 @@ class blockLU
         //- Was the last system solved by the fallback?
         bool fellBack_;
 
+        //- Did the last factorisation by blocks succeed (the pivot blocks
+        //- are those of the last factorised matrix)?
+        bool factorised_;
+
         //- Number of analyses so far
         label analyses_;
 
@@ -180,6 +184,12 @@ public:
             List<vector>& dw,
             List<vector>& dpsi
         );
+
+        //- Sign of the determinant of the last factorised matrix: the
+        //- product of the signs of the determinants of its pivot blocks
+        //- (the unit lower factor has determinant 1 and the elimination
+        //- order permutes rows and columns alike), or the fallback's
+        virtual label determinantSign() const;
 
         //- Number of symbolic analyses so far
         label analyses() const

@@ -36,6 +36,9 @@ struct Foam::beamLinearSolvers::sparseLU::eigenData
     std::vector<Eigen::Triplet<double, int>> triplets;
     Eigen::SparseLU<matrix, Eigen::COLAMDOrdering<int>> lu;
     Foam::label analysedVersion = -1;
+
+    //- Did the last factorisation succeed?
+    bool factorised = false;
 };
 
 
@@ -109,8 +112,9 @@ bool Foam::beamLinearSolvers::sparseLU::factorise(beamSystem& system)
         d.analysedVersion = system.patternVersion();
     }
     d.lu.factorize(d.A);
+    d.factorised = (d.lu.info() == Eigen::Success);
 
-    return d.lu.info() == Eigen::Success;
+    return d.factorised;
 }
 
 
@@ -142,6 +146,17 @@ void Foam::beamLinearSolvers::sparseLU::solveAgain
         dw[c] = vector(x(6*c), x(6*c + 1), x(6*c + 2));
         dpsi[c] = vector(x(6*c + 3), x(6*c + 4), x(6*c + 5));
     }
+}
+
+
+Foam::label Foam::beamLinearSolvers::sparseLU::determinantSign() const
+{
+    if (!data_->factorised)
+    {
+        return 0;
+    }
+    const double s = data_->lu.signDeterminant();
+    return s > 0 ? 1 : (s < 0 ? -1 : 0);
 }
 
 

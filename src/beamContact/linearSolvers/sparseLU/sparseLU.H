@@ -75,6 +75,9 @@ public:
             List<vector>& dw,
             List<vector>& dpsi
         );
+
+        //- Sign of the determinant from Eigen's factors (0 if none)
+        virtual label determinantSign() const;
 };
 
 
