@@ -25,7 +25,7 @@ namespace
 const Foam::wordList controlKeywords
 {
     "minDeltaT", "cutBackFactor", "growthFactor", "easyIterations",
-    "maxRotationStep"
+    "maxRotationStep", "stopAtCriticalPoints"
 };
 
 //- A message on one line (for a comment line of newton.dat)
@@ -183,6 +183,7 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     runTime_(runTime),
     model_(model),
     newton_(newtonDict(model), model.beams().nCells(), controlKeywords),
+    stopAtCriticalPoints_(true),
     adjust_(false),
     maxDeltaT_(GREAT),
     minDeltaT_(0),
@@ -193,6 +194,15 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     writeInterval_(-1),
     nextDeltaT_(runTime.deltaTValue()),
     cutBacks_(0),
+    determinantSign_(0),
+    convergedTime_(runTime.value()),
+    compressedBeam_(),
+    compression_(0),
+    timeBefore_(runTime.value()),
+    beamBefore_(),
+    compressionBefore_(0),
+    contacts_(model.nActiveContacts()),
+    contactsBefore_(contacts_),
     completing_(false),
     log_(),
     outputTimer_(),
@@ -244,6 +254,26 @@ bool Foam::loadStepControl::loop()
         Info<< "Time = " << runTime_.timeName() << nl;
 
         const string why(solveStep(converged.value()));
+
+        // The step's predictor factorised the tangent at the last
+        // converged state: a critical point passed before it stops the
+        // run there (whether the step converged or not: a smaller step
+        // cannot undo it)
+        const string critical(criticalPoint());
+        if (!critical.empty() && stopAtCriticalPoints_)
+        {
+            static_cast<TimeState&>(runTime_) = converged;
+            model_.restoreState();
+            stop(critical);
+        }
+        else if (!critical.empty())
+        {
+            WarningInFunction
+                << critical.c_str() << nl << "    (The run goes on along"
+                << " the path; with stopAtCriticalPoints yes in the newton"
+                << " dictionary of system/fvSolution it stops there.)"
+                << endl;
+        }
         if (why.empty())
         {
             break;
@@ -281,6 +311,7 @@ bool Foam::loadStepControl::loop()
         << nl;
 
     model_.storeState();
+    keepConvergedState();
     log()
         << runTime_.value() << ' ' << newton_.iterations() << ' '
         << newton_.residual() << ' ' << newton_.correction() << ' '
