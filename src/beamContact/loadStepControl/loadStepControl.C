@@ -183,7 +183,8 @@ Foam::loadStepControl::loadStepControl(Time& runTime, beamModel& model)
     runTime_(runTime),
     model_(model),
     newton_(newtonDict(model), model.beams().nCells(), controlKeywords),
-    stopAtCriticalPoints_(true),
+    stopAtCriticalPoints_(false),
+    criticalWarned_(false),
     adjust_(false),
     maxDeltaT_(GREAT),
     minDeltaT_(0),
@@ -266,12 +267,16 @@ bool Foam::loadStepControl::loop()
             model_.restoreState();
             stop(critical);
         }
-        else if (!critical.empty())
+        else if (!critical.empty() && !criticalWarned_)
         {
+            // Once a run: a tangent near singular along the path (a
+            // neutral mode) changes its sign from step to step
+            criticalWarned_ = true;
             WarningInFunction
                 << critical.c_str() << nl << "    (The run goes on along"
                 << " the path; with stopAtCriticalPoints yes in the newton"
-                << " dictionary of system/fvSolution it stops there.)"
+                << " dictionary of system/fvSolution it stops there. Later"
+                << " changes of the sign in this run are not warned of.)"
                 << endl;
         }
         if (why.empty())

@@ -165,6 +165,9 @@ class loadStepControl
         //- Stop at a critical point passed (newton stopAtCriticalPoints)?
         bool stopAtCriticalPoints_;
 
+        //- Has a critical point been warned of (once a run)?
+        bool criticalWarned_;
+
         //- adjustTimeStep and its entries
         bool adjust_;
         scalar maxDeltaT_;
