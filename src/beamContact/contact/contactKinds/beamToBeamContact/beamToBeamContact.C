@@ -147,4 +147,10 @@ void Foam::beamToBeamContact::addPairLineValues
 }
 
 
+Foam::string Foam::beamToBeamContact::diagnosis() const
+{
+    return undefined_;
+}
+
+
 // ************************************************************************* //

@@ -128,19 +128,16 @@ class beamToBeamContact
         mutable clockTime timer_;
         mutable scalar searchTime_;
 
-        //- Message of a new contact found deeper than a radius in the
-        //- current step (empty if none)
+        //- A new contact found deeper than a radius in the step (or empty)
         string newTooDeep_;
 
-        //- Message of closest points not defined in the last evaluation
-        //- (centrelines that meet; empty if none)
+        //- Closest points undefined in the last evaluation (or empty)
         string undefined_;
 
         //- Nested update: the linear solve of its step
         multiplierStep step_;
 
-        //- The tracked line contacts at their slave cells (built by
-        //- updateActiveSet, read by its search)
+        //- The tracked line contacts at their slave cells (updateActiveSet)
         lineContactIndex trackedLine_;
 
 
@@ -152,8 +149,7 @@ class beamToBeamContact
             return settings_.law(p.line);
         }
 
-        //- Number of nodes of pair i whose forces are applied (two-half-pass
-        //- line contact: the slave's only)
+        //- Nodes of pair i whose forces are applied (two-half-pass: slave)
         label nForcedNodes(const label i) const;
 
         //- Evaluate pair i (closest points from its last ones)
@@ -238,8 +234,7 @@ class beamToBeamContact
         //- Record a new contact found deeper than the smaller radius
         void checkNew(const contactPair& p, const pointContact& k);
 
-        //- Empty, or the message of a gap above gapTolerance with no
-        //- multiplier updates left
+        //- Empty, or a gap above gapTolerance with no updates left
         string updatesUsedUp(const scalar t) const;
 
         //- New point contact of segments kA of beam bA and kB of bB
@@ -253,8 +248,7 @@ class beamToBeamContact
         ) const;
 
         //- New line contacts of the slave cells at the nodes of segment kA
-        //- of beam bA with master bB (from its segment kB); slave cells
-        //- in trackedLine_ are tracked already
+        //- of bA (not in trackedLine_) with master bB from its segment kB
         void searchLine
         (
             const label bA,
@@ -292,8 +286,7 @@ class beamToBeamContact
         //- each other unseen within the step (beamToBeamContactSweep.C)
         string sweptPassThrough(const scalar t) const;
 
-        //- "beams A and B" (or "beam A (self-contact)"), and the cells of
-        //- the points of pair p, for messages
+        //- "beams A and B" ("beam A (self-contact)"), the cells of pair p
         string pairName(const contactPair& p) const;
         string cells(const contactPair& p) const;
 
@@ -379,10 +372,7 @@ public:
 
         string initialOverlap(const scalar fraction) const;
 
-        string diagnosis() const
-        {
-            return undefined_;
-        }
+        string diagnosis() const;
 
         void checkPenalties() const;
 
