@@ -199,19 +199,21 @@ for penalty, warned in (("1e8", True), ("1000", False)):
                               % float(m.group(1)) if m else "", warned))
 
 # 6. Per-pair line forces: with one partner, <beam>_<partner>.dat holds
-# the rows of <beam>.dat (the 2 pi twist at t = 0.1; the plane of 2.)
+# the rows of <beam>.dat (the 2 pi twist at t = 0.5, in contact)
 case = bc.prepare("lineContact/twistTwoBeams2pi", "pairLineForce",
-                  [("system/controlDict", "endTime", 0.1),
-                   ("system/controlDict", "writeInterval", 2)])
+                  [("system/controlDict", "endTime", 0.5),
+                   ("system/controlDict", "writeInterval", 10)])
 rc, log = solve(case)
 same = []
 for beam, partner in (("beam1", "beam2"), ("beam2", "beam1")):
-    d = os.path.join(case, "postProcessing", "lineForce", "0.1")
+    d = os.path.join(case, "postProcessing", "lineForce", "0.5")
     rows = [open(os.path.join(d, f)).read().split("\n")[1:]
             for f in (beam + ".dat", "%s_%s.dat" % (beam, partner))]
-    same.append(rows[0] == rows[1] and len(rows[0]) > 30)
+    loaded = [r for r in rows[0][1:] if r and float(r.split()[4]) > 0]
+    same.append(rows[0] == rows[1] and len(rows[0]) > 30 and len(loaded) > 0)
 check(rc == 0 and all(same),
-      "2 pi twist at t = 0.1: beam1_beam2.dat and beam2_beam1.dat hold the"
-      " rows of beam1.dat and beam2.dat (one partner each): %s" % same)
+      "2 pi twist at t = 0.5: beam1_beam2.dat and beam2_beam1.dat hold the"
+      " rows of beam1.dat and beam2.dat (one partner each, cells with line"
+      " force): %s" % same)
 
 check.done()

@@ -18,7 +18,8 @@ Description
     force of all line-type contacts (beam-beam line contact and surfaces)
     on every cell in postProcessing/lineForce/<time>/<beam>.dat (f the
     magnitude of the resultant of all of them on the cell), and per pair
-    in <beam>_<partner>.dat (its contacts with that beam or surface only:
+    in <beam>_<partner>.dat for each partner (beam or surface) it is in
+    line contact with at that time (its contacts with that partner only:
     the forces that integrate to the pair's force).
 
 SourceFiles

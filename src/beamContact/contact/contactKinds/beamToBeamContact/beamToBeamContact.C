@@ -12,6 +12,7 @@ License
 
 #include "beamToBeamContact.H"
 #include "addToRunTimeSelectionTable.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -113,15 +114,21 @@ void Foam::beamToBeamContact::addLineValues
 
 Foam::wordList Foam::beamToBeamContact::linePartners(const label bi) const
 {
-    DynamicList<word> partners;
-    if (settings_.line())
+    // The beams in active line contact with bi now
+    labelHashSet touching;
+    for (const contactPair& p : pairs_)
     {
-        forAll(beams_, bj)
+        if (p.line && p.active && p.valid && (p.beamA == bi || p.beamB == bi))
         {
-            if (settings_.allowed(bi, bj))
-            {
-                partners.append(beams_[bj].name());
-            }
+            touching.insert(p.beamA == bi ? p.beamB : p.beamA);
+        }
+    }
+    DynamicList<word> partners;
+    forAll(beams_, bj)
+    {
+        if (touching.found(bj))
+        {
+            partners.append(beams_[bj].name());
         }
     }
     return wordList(std::move(partners));

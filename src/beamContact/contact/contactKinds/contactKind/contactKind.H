@@ -233,7 +233,8 @@ public:
             scalarField& gap
         ) const = 0;
 
-        //- The partners (beams or surfaces) of beam bi in line contacts
+        //- The partners (beams or surfaces) of beam bi in active line
+        //- contact
         virtual wordList linePartners(const label) const
         {
             return wordList();

@@ -14,7 +14,6 @@ License
 #include "dictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include <vector>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,6 +44,7 @@ Foam::surfaceContact::surfaceContact
     pairs_(),
     stored_(),
     time_(runTime.value()),
+    shift_(),
     updates_(0),
     stepUpdates_(0),
     forcesFile_(),
@@ -73,6 +73,8 @@ Foam::surfaceContact::surfaceContact
             new rigidSurface(e.keyword(), e.dict(), beams, runTime)
         );
     }
+    shift_.setSize(surfaces_.size());
+    setTime(time_);
     if (surfaces_.empty())
     {
         FatalIOErrorInFunction(dict)
@@ -90,8 +92,7 @@ void Foam::surfaceContact::evaluate(pair& p, const scalar maxDistance) const
 {
     const rigidSurface& S = surfaces_[p.surface];
     const beam& b = beams_[p.beam];
-    const vector shift(S.translation(time_));
-    const point x(b.r0()[p.cell] + b.w()[p.cell] - shift);
+    const point x(b.r0()[p.cell] + b.w()[p.cell] - shift_[p.surface]);
     p.valid = S.geometry().nearest(x, maxDistance, p.side, p.nearest);
     if (p.valid)
     {
@@ -109,17 +110,60 @@ void Foam::surfaceContact::setForce(pair& p) const
 }
 
 
-bool Foam::surfaceContact::search()
+std::vector<char> Foam::surfaceContact::trackedCells() const
 {
-    timer_.timeIncrement();
-
-    // Tracked cells per surface (global cell numbering)
     const std::size_t nCells = beams_.nCells();
     std::vector<char> tracked(surfaces_.size()*nCells, 0);
     for (const pair& p : pairs_)
     {
         tracked[p.surface*nCells + beams_[p.beam].start() + p.cell] = 1;
     }
+    return tracked;
+}
+
+
+void Foam::surfaceContact::setTime(const scalar t)
+{
+    time_ = t;
+    forAll(surfaces_, si)
+    {
+        shift_[si] = surfaces_[si].translation(t);
+    }
+}
+
+
+void Foam::surfaceContact::addValues
+(
+    vectorField& force,
+    scalarField& gap,
+    const label beam,
+    const label surface
+) const
+{
+    for (const pair& p : pairs_)
+    {
+        if
+        (
+            p.active && p.valid
+         && (beam < 0 || p.beam == beam)
+         && (surface < 0 || p.surface == surface)
+        )
+        {
+            const label c = beams_[p.beam].start() + p.cell;
+            force[c] += p.F;
+            gap[c] = min(gap[c], p.gap);
+        }
+    }
+}
+
+
+bool Foam::surfaceContact::search()
+{
+    timer_.timeIncrement();
+
+    // Tracked cells per surface (global cell numbering)
+    const std::size_t nCells = beams_.nCells();
+    const std::vector<char> tracked(trackedCells());
 
     bool found = false;
     forAll(surfaces_, si)
@@ -196,7 +240,7 @@ bool Foam::surfaceContact::holds(const label bi) const
 
 void Foam::surfaceContact::evaluate(const scalar t)
 {
-    time_ = t;
+    setTime(t);
     for (pair& p : pairs_)
     {
         // A tracked pair follows its nearest point wherever it goes
@@ -329,15 +373,7 @@ void Foam::surfaceContact::addCellValues
     scalarField& gap
 ) const
 {
-    for (const pair& p : pairs_)
-    {
-        if (p.active && p.valid)
-        {
-            const label c = beams_[p.beam].start() + p.cell;
-            force[c] += p.F;
-            gap[c] = min(gap[c], p.gap);
-        }
-    }
+    addValues(force, gap, -1, -1);
 }
 
 

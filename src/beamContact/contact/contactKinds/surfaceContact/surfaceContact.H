@@ -71,6 +71,8 @@ SourceFiles
 #include "PtrList.H"
 #include "clockTime.H"
 
+#include <vector>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -151,8 +153,10 @@ private:
         DynamicList<pair> pairs_;
         DynamicList<pair> stored_;
 
-        //- Time of the last evaluation
+        //- Time of the last evaluation and the translations of the
+        //- surfaces then
         scalar time_;
+        List<vector> shift_;
 
         //- Multiplier updates in the current step and the last converged
         label updates_;
@@ -186,6 +190,22 @@ private:
 
         //- Set the force of an active pair from its law
         void setForce(pair& p) const;
+
+        //- The time of the evaluation and the surfaces' translations then
+        void setTime(const scalar t);
+
+        //- Flags of the tracked (surface, cell) pairs, surface*nCells + cell
+        std::vector<char> trackedCells() const;
+
+        //- Add the forces and take the smallest gaps of the active pairs
+        //- (of beam and of surface only, where >= 0)
+        void addValues
+        (
+            vectorField& force,
+            scalarField& gap,
+            const label beam,
+            const label surface
+        ) const;
 
         //- Empty, or the message of a cell centre that crossed a surface
         //- within the step where no pair was tracked (from the beams' side

@@ -13,7 +13,6 @@ License
 #include "surfaceContact.H"
 #include "penetrationMonitor.H"
 
-#include <vector>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -73,15 +72,11 @@ Foam::string Foam::surfaceContact::failure(const scalar t) const
 Foam::string Foam::surfaceContact::sweptPassThrough(const scalar t) const
 {
     const std::size_t nCells = beams_.nCells();
-    std::vector<char> tracked(surfaces_.size()*nCells, 0);
-    for (const pair& p : pairs_)
-    {
-        tracked[p.surface*nCells + beams_[p.beam].start() + p.cell] = 1;
-    }
+    const std::vector<char> tracked(trackedCells());
     forAll(surfaces_, si)
     {
         const rigidSurface& S = surfaces_[si];
-        const vector shift(S.translation(time_));
+        const vector& shift = shift_[si];
         const vector shift0(S.translation(storedTime_));
         forAll(beams_, bi)
         {

@@ -15,6 +15,7 @@ License
 #include "postProcessingFile.H"
 #include "uniformState.H"
 #include "OSspecific.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -68,7 +69,7 @@ void Foam::surfaceContact::writeStep(const Time& runTime)
             // line of action of F)
             const point x
             (
-                p.nearest.p + surfaces_[p.surface].translation(time_)
+                p.nearest.p + shift_[p.surface]
             );
             force[p.surface] -= p.F;
             moment[p.surface] -= x ^ p.F;
@@ -200,12 +201,20 @@ bool Foam::surfaceContact::readState(const Time& runTime)
 
 Foam::wordList Foam::surfaceContact::linePartners(const label bi) const
 {
-    DynamicList<word> partners;
-    for (const rigidSurface& S : surfaces_)
+    labelHashSet touching;
+    for (const pair& p : pairs_)
     {
-        if (S.touches(bi))
+        if (p.active && p.valid && p.beam == bi)
         {
-            partners.append(S.name());
+            touching.insert(p.surface);
+        }
+    }
+    DynamicList<word> partners;
+    forAll(surfaces_, si)
+    {
+        if (touching.found(si))
+        {
+            partners.append(surfaces_[si].name());
         }
     }
     return wordList(std::move(partners));
@@ -220,17 +229,11 @@ void Foam::surfaceContact::addPairLineValues
     scalarField& gap
 ) const
 {
-    for (const pair& p : pairs_)
+    forAll(surfaces_, si)
     {
-        if
-        (
-            p.active && p.valid && p.beam == bi
-         && surfaces_[p.surface].name() == partner
-        )
+        if (surfaces_[si].name() == partner)
         {
-            const label c = beams_[p.beam].start() + p.cell;
-            force[c] += p.F;
-            gap[c] = min(gap[c], p.gap);
+            addValues(force, gap, bi, si);
         }
     }
 }
