@@ -58,13 +58,13 @@ Lagrangian with generalisedAlpha 0.5 and with Newmark: the impact, no
 pass-through, free flight, momentum as above, and a plausible rebound,
 0 < e <= 1, with the energy never gained: penalty, the total energy at
 the end within 1 % of the start and at no step more than 5 % above it
-(measured -0.69 % and +3.9 %, +3.3 % at the steps with contact: the
+(measured -0.70 % and +3.9 %, +3.3 % at the steps with contact: the
 time error of the penalty spring, resolved by 10 steps, with the forces
 at the step midpoint; +2.1 % with the trapezoidal form before); the
 augmented Lagrangian at no step above the start by more than 1e-6 of it
 (measured 5.4e-8 Newmark and 2.8e-13 generalisedAlpha 0.5), and at the
-end not more than 30 % below it (measured -12.3 % and -19.0 %, restitution
-0.850 and 0.795: the multiplier's reaction stops the contact cells within
+end not more than 30 % below it (measured -14.6 % and -19.0 %, restitution
+0.834 and 0.795: the multiplier's reaction stops the contact cells within
 one step, an impulse that takes their relative kinetic energy, as a
 rigid-body impact with no restitution at the contact point; the bounce is
 that of the beams' vibrations). Before the reactions were taken as

@@ -17,9 +17,16 @@ relative to its largest value), and the contacts.dat rows of the restart
 as the straight run's. The same with the augmented Lagrangian (penalty
 1e6 N/m, gapTolerance 5.6e-6 m, nested updates, Newmark;
 tests/regression/beamImpact.py) restarted at t = 0.013 s, where a
-contact holds with a multiplier (92 N), to t = 0.018 s: also the multipliers
+contact holds with a multiplier (484 N), to t = 0.018 s: also the multipliers
 (lambda of uniform/contactState at t = 0.018 s and in the times written
-between, relative to the largest) as the straight run's (1e-8)."""
+between, relative to the largest) as the straight run's (1e-8). And
+restarted at t = 0.0135 s, after the last contact (0.0110 s), where the
+pair is tracked but inactive, to t = 0.018 s (the beams touch again at
+0.0165 s): the same checks. Before the step-owned system dropped the
+blocks a dynamic assembly did not use, that restart differed (U by
+1.2e-2 m/s at 0.018 s): the straight run kept the old contact's blocks in
+the pattern, the restart did not, so the elimination orders differed by
+round-off, which the chattering contact amplified."""
 
 import os
 import re
@@ -91,9 +98,21 @@ def multipliers(case, t):
     return [float(x) for x in m.group(2).split()] if m else []
 
 
+def tracked(case, t):
+    """(pairs in uniform/contactState, of them active) at time t."""
+    path = os.path.join(case, t, "uniform", "contactState")
+    if not os.path.exists(path):
+        return 0, 0
+    with open(path) as f:
+        m = re.search(r"\nactive\s+(\d+)\s*\(([^)]*)\)", f.read())
+    flags = [int(x) for x in m.group(2).split()] if m else []
+    return len(flags), sum(flags)
+
+
 for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
-                    ("augmentedLagrangian", "0.013", "0.018")):
-    tag = "" if law == "linearPenalty" else "ALM"
+                    ("augmentedLagrangian", "0.013", "0.018"),
+                    ("augmentedLagrangian", "0.0135", "0.018")):
+    tag = "" if law == "linearPenalty" else "ALM" + t0.replace(".", "")
     entries = [("system/controlDict", "endTime", t1)]
     straight = bc.prepare("dynamics/beamImpact",
                           "dynamicRestart_impactStraight" + tag, entries)
@@ -143,16 +162,26 @@ for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
             nl += len(lb)
             dl = (float("inf") if len(la) != len(lb) else
                   max([dl] + [abs(x - y) for x, y in zip(la, lb)]))
-    held = law == "linearPenalty" or max([0.0] + lam0) > 0
+    # At 0.013 s a contact holds (with a multiplier for the augmented
+    # Lagrangian); at 0.0135 s, after the last contact at 0.0110 s, the
+    # pair is tracked but inactive (no multiplier)
+    pairs, on = tracked(case, t0)
+    if t0 == "0.013":
+        held = active >= 1 and (law == "linearPenalty"
+                                or max([0.0] + lam0) > 0)
+    else:
+        held = active == 0 and pairs >= 1 and on == 0
     check(max(worst.values()) < 1e-8 and same and len(rb) > 0
-          and active >= 1 and held and dl <= 1e-8*top,
+          and held and dl <= 1e-8*top,
           "beamImpact (%s, Newmark): restart at t = %s s (%d active"
-          " contact(s) then, multipliers %s N) = straight run at t = %s s:"
+          " contact(s) then, %d pair(s) tracked, multipliers %s N) ="
+          " straight run at t = %s s:"
           " max difference W %.1e m, U %.1e m/s, Omega %.1e rad/s,"
           " contactForce %.1e relative, multipliers %.1e relative (%d in"
           " the written times); %d contacts.dat rows of the restart as the"
           " straight run's: %s (limit 1e-8)"
-          % (law, t0, active, " ".join("%.1f" % x for x in lam0) or "none",
+          % (law, t0, active, pairs,
+             " ".join("%.1f" % x for x in lam0) or "none",
              t1, worst["W"], worst["U"], worst["Omega"],
              worst["contactForce"], dl/top, nl, len(rb), same))
 check.done()

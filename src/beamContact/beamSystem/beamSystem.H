@@ -147,6 +147,13 @@ public:
             return blocks_;
         }
 
+        //- The blocks, to change in place: an unused block stays unused
+        //- (compact() drops it), unlike one reached by operator()
+        UList<block>& blocks()
+        {
+            return blocks_;
+        }
+
         //- In a parallel run: the residuals become their sums over the
         //- ranks (each rank assembles its part), the same on every rank
         void sumResiduals();

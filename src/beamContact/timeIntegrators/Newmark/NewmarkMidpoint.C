@@ -208,11 +208,12 @@ void Foam::timeIntegrators::Newmark::fromEvaluationState
             0.5*X.zz() + X.zx()*q.y() - X.zy()*q.x()
         );
     };
-    forAll(system.positions(), k)
+    // Every block in place: one the assembly did not use stays unused
+    UList<beamSystem::block>& blocks = system.blocks();
+    forAll(blocks, k)
     {
-        const labelPair& p = system.positions()[k];
-        beamSystem::block& B = system(p.first(), p.second());
-        const tensor& D = DIter_[p.second()];
+        beamSystem::block& B = blocks[k];
+        const tensor& D = DIter_[system.positions()[k].second()];
         const vector q(D.zy(), D.xz(), D.yx());
         B.nw *= s_;
         B.mw *= s_;
