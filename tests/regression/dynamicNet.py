@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The 5 x 5 net (tutorials/pointContact/net5x5, makeNet's defaults) with
 inertia: its motion made slow against the beams' lowest frequency gives
-the quasi-static contact forces (issue 20, asked of the 20 x 20 net,
-which bench/netScaling --inertia runs).
+the quasi-static contact forces (issue 20). Then the issue's 20 x 20 net,
+set up as bench/dynamics runs it (netStatic, netDynamic): the same
+400 contacts at the end and every contact force within 1 % of the
+quasi-static one (measured 2.9e-6).
 
 Quasi-static: the tutorial's case, 100 steps to t = 1. Dynamic: the same
 case with steel's density rho = 7850 kg/m^3 (addInertia, next to makeNet):
@@ -38,6 +40,7 @@ import math
 import os
 import subprocess
 import sys
+from importlib.machinery import SourceFileLoader
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 import beamcase as bc
 
@@ -105,4 +108,30 @@ check(worst < 0.01,
                               for f in fs.values()),
                           max(math.sqrt(sum(a*a for a in f))
                               for f in fs.values())))
+
+# The issue's case: the 20 x 20 net as bench/dynamics runs it (netStatic,
+# netDynamic: steel, the motion over T = 10 s = 39 of the weaving beams'
+# lowest periods, deltaT = T_1/16, generalisedAlpha 0.5, adjustTimeStep)
+bench = SourceFileLoader("benchDynamics", os.path.join(
+    bc.TOP, "bench", "dynamics")).load_module()
+bench.RUN = os.path.join(bc.RUN, "dynamicNet_20x20")
+big = {}
+for dyn in (False, True):
+    case = bench.net(20, dyn)
+    subprocess.check_call(["beamMesh", "-case", case],
+                          stdout=subprocess.DEVNULL)
+    bc.run(case, apps=("beamContactFoam",))
+    big[dyn] = bench.forces(case)
+T = bench.netTiming(20)[0]
+qs, dy = big[False], big[True]
+errors = sorted(
+    math.sqrt(sum((a - b)**2 for a, b in zip(f, dy[k])))
+    / math.sqrt(sum(a*a for a in f)) if k in dy else float("inf")
+    for k, f in qs.items())
+check(len(qs) == 400 and set(qs) == set(dy) and errors[-1] < 0.01,
+      "20 x 20 net with inertia (motion over T = %g s): the same %d "
+      "contacts as the quasi-static run at its end, every contact force "
+      "within 1 %% of the quasi-static one at t = 1: largest "
+      "|f_dyn - f_qs|/|f_qs| %.2e, median %.2e"
+      % (T, len(dy), errors[-1], errors[len(errors)//2]))
 check.done()
