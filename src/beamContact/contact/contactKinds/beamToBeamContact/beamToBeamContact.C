@@ -41,6 +41,7 @@ Foam::beamToBeamContact::beamToBeamContact
     stored_(),
     storedGap_(),
     fraction_(1),
+    stateRead_(false),
     timer_(),
     searchTime_(0),
     enforcement_(beams.nCells()),

@@ -120,6 +120,10 @@ class beamToBeamContact
         //- (setEvaluationFraction)
         scalar fraction_;
 
+        //- Pairs read at a restart (readState) and no state stored since:
+        //- storeState keeps them as read
+        bool stateRead_;
+
         //- Wall-clock seconds spent in search()
         mutable clockTime timer_;
         mutable scalar searchTime_;

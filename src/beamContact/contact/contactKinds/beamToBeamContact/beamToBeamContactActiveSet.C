@@ -237,6 +237,20 @@ Foam::scalarField Foam::beamToBeamContact::endGaps()
 
 void Foam::beamToBeamContact::storeState()
 {
+    if (stateRead_)
+    {
+        // The start of a restart: the pairs as read (readState), their
+        // kernels of the evaluations of the start
+        stateRead_ = false;
+        restoreState();
+        forAll(curves_, bi)
+        {
+            storedCurves_[bi] = curves_[bi];
+        }
+        enforcement_.store();
+        return;
+    }
+
     // (the gaps of the step end, the targets of a dynamic run's
     // multipliers: multiplierUpdates::gapTarget)
     const scalarField gEnd(fraction_ < 1 ? endGaps() : scalarField());

@@ -161,9 +161,10 @@ bool Foam::beamToBeamContact::readState(const Time& runTime)
         )
     );
 
+    const bool hasGap0 = state.found("gap0");
     const scalarList gap0
     (
-        state.getOrDefault<scalarList>("gap0", scalarList(s.size(), GREAT))
+        hasGap0 ? state.get<scalarList>("gap0") : scalarList(s.size(), GREAT)
     );
 
     const wordList names(beams_.names());
@@ -203,15 +204,28 @@ bool Foam::beamToBeamContact::readState(const Time& runTime)
         track(p);
         pairs_.last().gap0 = gap0[i];
     }
+
+    // The pairs as read are the stored state, which storeState keeps at
+    // the start (the straight run's state: a dynamic run's closest points
+    // and normals are of its last evaluation, at the step's midpoint, not
+    // of the start's evaluations at the step end); what the file does not
+    // hold is taken from the evaluation of the state read
+    storePairs();
+    stateRead_ = true;
     evaluate(runTime.value());
-    if (!hasD0)
+    forAll(pairs_, i)
     {
-        for (trackedPair& p : pairs_)
+        trackedPair& p = pairs_[i];
+        if (!hasD0)
         {
             p.D0 = p.kernel.D;
+            stored_[i].D0 = p.D0;
+        }
+        if (!hasGap0)
+        {
+            storedGap_[i] = p.valid ? p.kernel.gap : GREAT;
         }
     }
-    storePairs();
     return true;
 }
 
