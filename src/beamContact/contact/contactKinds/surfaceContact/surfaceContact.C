@@ -51,7 +51,8 @@ Foam::surfaceContact::surfaceContact
     searchTime_(0),
     storedX_(),
     storedTime_(runTime.value()),
-    newTooDeep_()
+    newTooDeep_(),
+    stateRead_(false)
 {
     const dictionary& dict =
         dictionaryChecks::subDict(contactDict, "surfaces");
@@ -329,19 +330,32 @@ bool Foam::surfaceContact::updateActiveSet(const bool release)
 
 void Foam::surfaceContact::storeState()
 {
-    for (pair& p : pairs_)
+    forAll(pairs_, i)
     {
+        pair& p = pairs_[i];
+        p.switched = false;
+        if (stateRead_)
+        {
+            // The start of a restart: the sides and the friction history
+            // as read (the straight run's, of its last evaluation: at the
+            // step midpoint in a dynamic run), not of the start's
+            // evaluations at the step end
+            p.side = stored_[i].side;
+            p.x0 = stored_[i].x0;
+            p.ft0 = stored_[i].ft0;
+            continue;
+        }
         if (p.valid)
         {
             p.side = p.nearest.n;
         }
-        p.switched = false;
 
         // Friction: the stick point moves to the converged centre with the
         // force there; an open contact forgets it
         p.x0 = p.x;
         p.ft0 = (p.active && p.valid) ? p.Ft : vector::zero;
     }
+    stateRead_ = false;
     stored_ = pairs_;
     enforcement_.store();
     newTooDeep_.clear();

@@ -199,6 +199,10 @@ private:
         //- current step (empty if none)
         string newTooDeep_;
 
+        //- Pairs read at a restart (readState) and no state stored since:
+        //- storeState keeps their sides and friction history as read
+        bool stateRead_;
+
 
     // Private Member Functions
 

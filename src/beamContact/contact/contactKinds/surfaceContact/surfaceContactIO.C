@@ -248,6 +248,7 @@ bool Foam::surfaceContact::readState(const Time& runTime)
     }
     evaluate(runTime.value());
     stored_ = pairs_;
+    stateRead_ = true;
     return true;
 }
 
