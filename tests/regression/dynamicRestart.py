@@ -26,7 +26,12 @@ pair is tracked but inactive, to t = 0.018 s (the beams touch again at
 blocks a dynamic assembly did not use, that restart differed (U by
 1.2e-2 m/s at 0.018 s): the straight run kept the old contact's blocks in
 the pattern, the restart did not, so the elimination orders differed by
-round-off, which the chattering contact amplified."""
+round-off, which the chattering contact amplified. And with friction
+(the case of tests/regression/frictionImpact.py) restarted at
+t = 0.0121 s, where the contact slides, to t = 0.0135 s: every
+uniform/beamState written after the restart identical to the straight
+run's, to the bit (a restart that took the stick point and force from
+the start's own evaluation at the step end was 1.1e-10 m/s off)."""
 
 import os
 import re
@@ -184,4 +189,64 @@ for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
              " ".join("%.1f" % x for x in lam0) or "none",
              t1, worst["W"], worst["U"], worst["Omega"],
              worst["contactForce"], dl/top, nl, len(rb), same))
+
+# Friction in the impact (the case of tests/regression/frictionImpact.py:
+# coulomb mu 0.2, beam2 thrown also along beam1, so the contact slides),
+# restarted at t = 0.0121 s, where the contact is active and sliding, to
+# t = 0.0135 s: the restart starts from the stick point and force read.
+# (Before, its first storeState took them from the start's evaluation at
+# the step end, where the straight run's are of its step midpoint: U
+# 1.1e-10 m/s off at 0.0135 s, below any 1e-8 tolerance; so the check is
+# of the bits, every uniform/beamState written after the restart)
+def friction_case(name, end):
+    case = bc.prepare("dynamics/beamImpact", name,
+                      [("system/controlDict", "endTime", end),
+                       ("system/controlDict", "writeInterval", "10")])
+    bp = os.path.join(case, "constant", "beamProperties")
+    with open(bp) as f:
+        text = f.read()
+    old = "        penalty     1e8;                // N/m\n"
+    with open(bp, "w") as f:
+        f.write(text.replace(old, old + "        friction { law coulomb;"
+                             " mu 0.2; penalty 1e8; }\n"))
+    u = os.path.join(case, "0", "U")
+    with open(u) as f:
+        text = f.read()
+    with open(u, "w") as f:
+        f.write(text.replace("(0 -1 0)", "(1 -1 0)"))
+    return case
+
+
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+t0, t1 = "0.0121", "0.0135"
+straight = friction_case("dynamicRestart_frictionStraight", t1)
+case = friction_case("dynamicRestart_friction", t0)
+bc.run(straight)
+bc.run(case)
+bc.set_entry(os.path.join(case, "system", "controlDict"), "endTime", t1)
+bc.set_entry(os.path.join(case, "system", "controlDict"), "startFrom",
+             "latestTime")
+bc.run(case, apps=("beamContactFoam",))
+m = re.search(r"\nft0\s+\d+\s*\(\(([^)]*)\)",
+              read(os.path.join(case, t0, "uniform", "contactState")))
+ft0 = sum(float(x)**2 for x in m.group(1).split())**0.5 if m else 0.0
+later = [t for t in bc.times(case) if float(t) > float(t0)]
+same = [read(os.path.join(straight, t, "uniform", "beamState"))
+        == read(os.path.join(case, t, "uniform", "beamState"))
+        for t in later]
+du = max(abs(x - y) for t in later for u, v in zip(
+    bc.read_field(os.path.join(straight, t, "U"))["internalField"],
+    bc.read_field(os.path.join(case, t, "U"))["internalField"])
+    for x, y in zip(u, v))
+check(tracked(case, t0) == (1, 1) and ft0 > 0 and len(same) == 14
+      and all(same) and du == 0,
+      "beamImpact with friction (coulomb 0.2, sliding) restarted at t = %s s"
+      " (a contact active, tangential force %.1f N): uniform/beamState at"
+      " %d of the %d times written to t = %s s identical to the straight"
+      " run's (limit: all); max difference U %.1e m/s"
+      % (t0, ft0, sum(same), len(same), t1, du))
 check.done()
