@@ -146,7 +146,13 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     contactForce_(),
     contactGap_(),
     endsFile_(),
-    reactionsFile_()
+    reactionsFile_(),
+    evaluatedEnds_(),
+    pointAddressing_(),
+    largestResultant_(0),
+    endsConverged_(true),
+    timer_(),
+    communicationTime_(0)
 {
     dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     startParallel();
@@ -268,19 +274,6 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-bool Foam::beamModel::endsConverged() const
-{
-    bool converged = true;
-    forAll(beams_, bi)
-    {
-        converged =
-            converged && (!beams_.local(bi) || beams_[bi].endsConverged());
-    }
-    reduce(converged, andOp<bool>());
-    return converged;
-}
-
 
 void Foam::beamModel::correct
 (

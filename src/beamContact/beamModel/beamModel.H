@@ -41,6 +41,7 @@ SourceFiles
 #include "volFields.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -112,6 +113,16 @@ class beamModel
         //- Parallel run: the serial point of each point of the processor
         //- mesh (pointProcAddressing; empty in a serial run)
         labelList pointAddressing_;
+
+        //- Of the last assembly, over all ranks: the largest face force
+        //- and face moment over the longest beam length, whether every
+        //- end-node rotation converged
+        scalar largestResultant_;
+        bool endsConverged_;
+
+        //- Wall-clock seconds of the assemblies' exchanges between ranks
+        clockTime timer_;
+        scalar communicationTime_;
 
 
     // Private Member Functions
@@ -284,7 +295,25 @@ public:
         scalar contactSearchTime() const;
 
         //- Did every end-node rotation of the last assembly converge?
-        bool endsConverged() const;
+        bool endsConverged() const
+        {
+            return endsConverged_;
+        }
+
+        //- The largest face force of the last assembly, and the largest
+        //- face moment over the longest beam length (the scale of
+        //- newtonSolver's relative residual test), over all ranks
+        scalar largestResultant() const
+        {
+            return largestResultant_;
+        }
+
+        //- Wall-clock seconds of the exchanges between ranks in the
+        //- assemblies so far (the residuals' sums)
+        scalar communicationTime() const
+        {
+            return communicationTime_;
+        }
 
         //- Apply the corrections of a Newton iteration
         void correct(const UList<vector>& dw, const UList<vector>& dpsi);

@@ -103,7 +103,34 @@ void Foam::beamModel::assemble
     }
     integrator_->fromEvaluationState(beams_, system, jac, t);
     integrator_->addTo(system, t, jac);
-    system.sumResiduals();
+
+    // The scale of the relative residual test and the end rotations'
+    // convergence, of this rank's beams, go with its residuals: one
+    // message to every other rank
+    scalar Lmax = 0;
+    for (const beam& b : beams_)
+    {
+        Lmax = max(Lmax, b.length());
+    }
+    List<scalar> maxima(2, Zero);
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        if (!beams_.local(bi))
+        {
+            continue;
+        }
+        for (const beamFace& f : b.faces())
+        {
+            maxima[0] = max(maxima[0], max(mag(f.n), mag(f.m)/Lmax));
+        }
+        maxima[1] = max(maxima[1], b.endsConverged() ? 0 : 1);
+    }
+    timer_.timeIncrement();
+    system.sumResiduals(beams_.offset(), beams_.nLocalCells(), maxima);
+    communicationTime_ += timer_.timeIncrement();
+    largestResultant_ = maxima[0];
+    endsConverged_ = maxima[1] == 0;
 }
 
 

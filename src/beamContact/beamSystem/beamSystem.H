@@ -82,6 +82,11 @@ private:
         //- Was the block touched since the last reset?
         DynamicList<bool> used_;
 
+        //- A parallel run: this rank's part of the residuals as sent (kept
+        //- until the sends are complete) and another rank's as received
+        List<scalar> sent_;
+        List<scalar> received_;
+
         //- Pattern version: a new one from versions_ at every change
         label patternVersion_;
 
@@ -91,6 +96,13 @@ private:
         //- Last version given to any system (versions are unique across
         //- systems, so a solver used with two systems cannot mix them up)
         static label versions_;
+
+
+    // Private Member Functions
+
+        //- Add a rank's part of the residuals, and take the largest of
+        //- its maxima (sumResiduals)
+        void addPart(const UList<scalar>& part, UList<scalar>& maxima);
 
 
 public:
@@ -148,8 +160,17 @@ public:
         }
 
         //- In a parallel run: the residuals become their sums over the
-        //- ranks (each rank assembles its part), the same on every rank
-        void sumResiduals();
+        //- ranks, the same on every rank (added in rank order), and each
+        //- of maxima its largest over the ranks. A rank's part: the rows
+        //- of its cells [offset, offset + nOwned) and those of other
+        //- ranks' cells that it added to (its contacts with their beams),
+        //- sent in one message to every other rank
+        void sumResiduals
+        (
+            const label offset,
+            const label nOwned,
+            UList<scalar>& maxima
+        );
 
         //- Euclidean norm of the residual
         scalar residualNorm() const;

@@ -255,9 +255,19 @@ void Foam::loadStepControl::printTimes() const
     model_.reportContact();
     const label precision = Info().precision(3);
     Info<< "Wall-clock time: assembly " << newton_.assemblyTime() << " s";
-    if (model_.contact().size())
+    if (model_.contact().size() || Pstream::parRun())
     {
-        Info<< " (contact search " << model_.contactSearchTime() << " s)";
+        Info<< " (";
+        if (model_.contact().size())
+        {
+            Info<< "contact search " << model_.contactSearchTime() << " s"
+                << (Pstream::parRun() ? ", " : "");
+        }
+        if (Pstream::parRun())
+        {
+            Info<< "communication " << model_.communicationTime() << " s";
+        }
+        Info<< ")";
     }
     Info<< ", linear solver " << newton_.solveTime() << " s";
     if (Pstream::parRun())

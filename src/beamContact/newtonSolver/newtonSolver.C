@@ -142,22 +142,12 @@ bool Foam::newtonSolver::residualSmall
         // force), and the force of a strain of 1e-4 of the stiffest section
         // (below it the round-off of the strains, eps EA per face, is what
         // the residual shows)
-        // (the faces of this rank's beams, the largest of all ranks)
-        scalar S = 0;
-        forAll(model.beams(), bi)
+        // (the faces' of all ranks: beamModel::assemble)
+        scalar S = model.largestResultant();
+        for (const beam& b : model.beams())
         {
-            const beam& b = model.beams()[bi];
             S = max(S, 1e-4*cmptMax(b.section().CN()));
-            if (!model.beams().local(bi))
-            {
-                continue;
-            }
-            for (const beamFace& f : b.faces())
-            {
-                S = max(S, max(mag(f.n), mag(f.m)/Lmax));
-            }
         }
-        reduce(S, maxOp<scalar>());
         residual =
             system.forceResidualNorm() <= relativeTolerance_*S
          && system.momentResidualNorm() <= relativeTolerance_*S*Lmax;
