@@ -140,10 +140,15 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
     tmp<pointField> tpts(new pointField(nPoints));
     pointField& pts = tpts.ref();
 
+    // (a parallel run: of this rank's beams, the others' left zero)
     vectorField centres;
     tensorField triads;
     forAll(*this, bi)
     {
+        if (!local(bi))
+        {
+            continue;
+        }
         const beam& b = operator[](bi);
         const scalar R = b.section().radius();
         b.sections(centres, triads);

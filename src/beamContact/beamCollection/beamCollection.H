@@ -145,7 +145,8 @@ public:
             return pointStart(bi) + j*nSides_ + (k % nSides_);
         }
 
-        //- Tube surface points of the current state
+        //- Tube surface points of the current state (in a parallel run of
+        //- this rank's beams; zero at the others')
         tmp<pointField> points() const;
 };
 

@@ -174,6 +174,10 @@ class beamToBeamContact
         //- Evaluate pair i (closest points from its last ones)
         void evaluatePair(const label i);
 
+        //- Does this rank add the pair to the system (a parallel run: one
+        //- rank per pair, the same for a pair of beams all the run)?
+        bool owned(const contactPair& p) const;
+
         //- Add the node forces of pair i to the system
         void addPair(const label i, beamSystem& system, const bool jac);
 

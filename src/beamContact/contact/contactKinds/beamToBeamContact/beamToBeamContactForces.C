@@ -191,20 +191,28 @@ void Foam::beamToBeamContact::evaluate(const scalar)
 }
 
 
+bool Foam::beamToBeamContact::owned(const contactPair& p) const
+{
+    // The rank of beam A
+    return beams_.local(p.beamA);
+}
+
+
 void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
-    // A parallel run: each pair is added by the rank of its beam A (its
-    // blocks also into the rows of beam B, wherever that is); the others
-    // evaluate its forces, which the output reads, and add nothing
+    // A parallel run: each pair is added by the rank that owns it (its
+    // blocks into the rows of both beams, wherever they are); the others
+    // evaluate its forces only in evaluations of residuals (converged
+    // states: the output and the stored state read them) and add nothing
     forAll(pairs_, i)
     {
         if (pairs_[i].active && pairs_[i].valid)
         {
-            if (beams_.local(pairs_[i].beamA))
+            if (owned(pairs_[i]))
             {
                 addPair(i, system, jac);
             }
-            else
+            else if (!jac)
             {
                 pairForces(i, false);
             }
