@@ -326,8 +326,10 @@ void Foam::beamModel::storeState()
         wStored_[bi] = b.w();
         LambdaStored_[bi] = b.Lambda();
 
+        // (the cells' rotation vectors only of this rank's beams: its
+        // fields; the end nodes' of every beam, the master's beamEnds.dat)
         vectorField& theta = thetaStored_[bi];
-        forAll(theta, i)
+        for (label i = 0; i < theta.size() && beams_.local(bi); ++i)
         {
             theta[i] = rotation::unwrap
             (
