@@ -146,7 +146,13 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     contactForce_(),
     contactGap_(),
     endsFile_(),
-    reactionsFile_()
+    reactionsFile_(),
+    evaluatedEnds_(),
+    pointAddressing_(),
+    largestResultant_(0),
+    endsConverged_(true),
+    timer_(),
+    communicationTime_(0)
 {
     dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     startParallel();
@@ -269,19 +275,6 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::beamModel::endsConverged() const
-{
-    bool converged = true;
-    forAll(beams_, bi)
-    {
-        converged =
-            converged && (!beams_.local(bi) || beams_[bi].endsConverged());
-    }
-    reduce(converged, andOp<bool>());
-    return converged;
-}
-
-
 void Foam::beamModel::correct
 (
     const UList<vector>& dw,
@@ -333,8 +326,10 @@ void Foam::beamModel::storeState()
         wStored_[bi] = b.w();
         LambdaStored_[bi] = b.Lambda();
 
+        // (the cells' rotation vectors only of this rank's beams: its
+        // fields; the end nodes' of every beam, the master's beamEnds.dat)
         vectorField& theta = thetaStored_[bi];
-        forAll(theta, i)
+        for (label i = 0; i < theta.size() && beams_.local(bi); ++i)
         {
             theta[i] = rotation::unwrap
             (
