@@ -51,12 +51,16 @@ void Foam::beamToBeamContact::writeRows
 
 Foam::scalar Foam::beamToBeamContact::energy() const
 {
+    // At the converged state itself, as the beams' energies: kernels
+    // evaluated within the step (the midpoint rule) have the end gaps in
+    // gap0 (storeState; GREAT where a pair would not keep its points)
     scalar e = 0;
     for (const trackedPair& p : pairs_)
     {
         if (p.active && p.valid)
         {
-            e += kind(p).forceLength(p)*law(p).energy(p.kernel.gap, p.lambda);
+            const scalar g = fraction_ < 1 ? p.gap0 : p.kernel.gap;
+            e += kind(p).forceLength(p)*law(p).energy(g, p.lambda);
         }
     }
     return e;
