@@ -259,6 +259,7 @@ Foam::contactSettings::contactSettings
     slave_(),
     selfExclusion_(4),
     searchDistance_(0),
+    penetrationWarning_(0.1),
     everyIteration_(false),
     pointLaw_(),
     lineLaw_(),
@@ -288,6 +289,11 @@ Foam::contactSettings::contactSettings
     }
 
     searchDistance_ = contactKind::searchDistance(dict, beams);
+    penetrationWarning_ =
+        dictionaryChecks::getPositiveOrDefault
+        (
+            dict, "penetrationWarning", penetrationWarning_
+        );
 
     everyIteration_ =
         dictionaryChecks::getChoiceOrDefault

@@ -54,7 +54,9 @@ Usage
         penetrationWarning | fraction of the smaller radius | no  | 0.1
                        | from which a penetration is     |          |
                        | warned of, once per pair        |          |
-                       | (penetrationMonitor.H)          |          |
+                       | (penetrationMonitor.H); a       |          |
+                       | dynamic run stops at a new beam |          |
+                       | contact found deeper than it    |          |
         allowInitialOverlap | accept contacts that overlap | no     | no
                        | at the start by more than the   |          |
                        | law's gapTolerance or 1 % of    |          |
@@ -170,6 +172,9 @@ class contactSettings
 
         scalar searchDistance_;
 
+        //- The penetrationWarning fraction of the smaller radius
+        scalar penetrationWarning_;
+
         bool everyIteration_;
 
         //- Constraint laws of point and line contact (either may be
@@ -263,6 +268,13 @@ public:
         scalar searchDistance() const
         {
             return searchDistance_;
+        }
+
+        //- The fraction of the smaller radius from which a penetration is
+        //- warned of (and a new contact of a dynamic run is an error)
+        scalar penetrationWarning() const
+        {
+            return penetrationWarning_;
         }
 
         //- Is the active set updated at every iteration?

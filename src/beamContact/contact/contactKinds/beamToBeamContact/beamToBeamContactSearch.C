@@ -41,21 +41,46 @@ bool Foam::beamToBeamContact::sameContact
 
 void Foam::beamToBeamContact::checkNew(const trackedPair& p)
 {
+    // Deeper than the radius: a pass-through within the step. A dynamic
+    // run: the energy of a new contact's penetration was stored by no
+    // motion (energy injected at once), so from the penetrationWarning
+    // fraction of the radius the search has not seen the beams approach
     const pointContact& k = p.kernel;
     const scalar R = smallerRadius(p);
-    if (p.valid && k.gap < -R && newTooDeep_.empty())
+    const bool dynamic = enforcement_.dynamic();
+    const scalar limit = dynamic ? settings_.penetrationWarning()*R : R;
+    if (!p.valid || !(k.gap < -limit) || !newTooDeep_.empty())
     {
-        scalar xi;
-        OStringStream os;
-        os  << "A new contact of beams " << beams_[p.beamA].name()
-            << " (cell " << curves_[p.beamA].cell(p.s, xi) << ") and "
-            << beams_[p.beamB].name() << " was found already penetrating by "
-            << -k.gap << " m, more than the radius " << R << " m: the beams"
-            << " have probably passed through each other within the step"
-            << " (pass-through) before the search saw them. Take smaller"
-            << " steps or a larger searchDistance.";
-        newTooDeep_ = os.str();
+        return;
     }
+    OStringStream os;
+    os  << "A new " << kind(p).rowName() << " contact of "
+        << pairName(p).c_str() << " (" << cells(p).c_str() << ") was found already"
+        << " penetrating by " << -k.gap << " m, " << -100*k.gap/R
+        << " % of the smaller radius " << R << " m";
+    if (dynamic)
+    {
+        os  << ", more than penetrationWarning "
+            << settings_.penetrationWarning() << " of it, in a dynamic run: its penetration energy "
+            << kind(p).forceLength(p)*law(p).energy(k.gap, p.lambda)
+            << " J would be injected at once. The search did not see the"
+            << " beams approach: closest points at an angle between the"
+            << " kinds' (lineToLine maxAngle, pointToPoint minAngle; in a"
+            << " plane, point contacts exist only at parallel tangents), or"
+            << " a kink of the centreline within a cell (a penalty above"
+            << " what the beams resolve: see the warning at the start)."
+            << " Raise lineToLine maxAngle with pointToPoint minAngle above"
+            << " the angle of the contact, lower the penalty, refine the"
+            << " beams, or take smaller steps.";
+    }
+    else
+    {
+        os  << ", more than the radius: the beams have probably passed"
+            << " through each other within the step (pass-through) before"
+            << " the search saw them. Take smaller steps or a larger"
+            << " searchDistance.";
+    }
+    newTooDeep_ = os.str();
 }
 
 
