@@ -9,7 +9,7 @@ searchDistance 0.01, pointToPoint (minAngle 10, linearPenalty 1e6 N/m)
 and lineToLine (maxAngle 10, linearPenalty 1e8 N/m^2, singlePass);
 Newmark, dt = 2.5e-5 s).
 
-- E = 1e6 Pa, to t = 0.04 s: the legs meet at t = 0.021 s and part again.
+- E = 1e6 Pa, to t = 0.04 s: the legs touch from t = 0.0205 s to 0.025 s.
   Checked: self-contact happens (contacts.dat rows with beamA = beamB);
   no pass-through (largest penetration below 5 % of R; measured 3.0 %);
   the forces are internal and the midpoint rule keeps both momenta: the
@@ -22,22 +22,24 @@ Newmark, dt = 2.5e-5 s).
   state (the end gaps), as the beams' energies are; evaluated at the
   midpoint state of the contact kernels (before) the same run was 2.6 %
   off.
-- E = 1e4 Pa (the beam 100 times softer), to t = 0.05 s: the legs meet
-  at t = 0.022 s in an elastic line contact; the one-cell contact at the
-  neck where the legs join the arc (cells 44 / 83, 57 N on a beam whose
-  shear stiffness is about 1 N: the penalty is 750 times what the beam
-  resolves, warned at the start) kinks the centreline within a cell: the
-  neck then closes at an angle of 16-17 degrees between the tangents at
-  the slave cells, beyond lineToLine's maxAngle, while in a plane the
-  closest points of two curves are at parallel tangents only, so the
-  point kind has none: neither kind sees the approach, and at t =
-  0.023575 s a line contact (cells 45 / 82) is found 3.4 mm (34 % of R)
-  deep. Before, that contact shot the beam apart (kinetic energy 0.25 ->
-  2.6 J in a step, 24 J at t = 0.03 s, exit 0); a dynamic run now stops
-  at a new contact deeper than penetrationWarning (0.1 of R). Checked:
-  exit 1, FOAM FATAL ERROR naming the new line contact of the
-  self-contact, 'dynamic run' and the time, the last converged state
-  (t = 0.02355) written, and the energy and momenta up to it as above."""
+- E = 1e4 Pa (the beam 100 times softer: EA = 3.1 N, GA about 1 N), to
+  t = 0.05 s: the legs meet at t = 0.022 s in an elastic line contact.
+  Where the legs join the arc (the neck) the centreline then kinks within
+  a cell: at t = 0.023 s cell 45's centre is 2.3 mm nearer the other leg
+  than cell 43's, and the curve's tangent at face 45 is 46 degrees off
+  the directors of its cells (shear). The neck closes as two such knuckles
+  at 16-17 degrees between the tangents at the slave cell centres (beyond
+  lineToLine's maxAngle 10), while in a plane the closest points of two
+  curves are at parallel tangents only (below pointToPoint's minAngle):
+  neither kind sees the approach, and at t = 0.023575 s a line contact
+  (cells 45 / 82) is found 3.4 mm (34 % of R) deep. (The same with the
+  penalties 30 and 100 times smaller, 44 % of R.) Before, that contact
+  shot the beam apart (kinetic energy 0.25 -> 2.6 J in a step, 24 J at
+  t = 0.03 s, exit 0); a dynamic run now stops at a new contact deeper
+  than penetrationWarning (0.1 of R). Checked: exit 1, FOAM FATAL ERROR
+  naming the new line contact of the self-contact, 'dynamic run' and the
+  time, the last converged state (t = 0.02355) written, and the balances
+  up to it as above (measured: momenta 3.9e-13, 3.8e-13; energy 0.92 %)."""
 
 import math
 import os

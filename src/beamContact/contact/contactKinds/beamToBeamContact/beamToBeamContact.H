@@ -124,7 +124,7 @@ class beamToBeamContact
         mutable clockTime timer_;
         mutable scalar searchTime_;
 
-        //- A new contact found deeper than a radius in the step (or empty)
+        //- A new contact found too deep in the step (checkNew; or empty)
         string newTooDeep_;
 
         //- Closest points undefined in the last evaluation (or empty)
@@ -208,7 +208,8 @@ class beamToBeamContact
         //- those of the evaluation state; GREAT: not kept there)
         scalarField endGaps();
 
-        //- Record a new contact found deeper than the smaller radius
+        //- Record a new contact found deeper than the smaller radius, or
+        //- in a dynamic run than its penetrationWarning fraction
         void checkNew(const trackedPair& p);
 
         //- Empty, or a gap above gapTolerance with no updates left

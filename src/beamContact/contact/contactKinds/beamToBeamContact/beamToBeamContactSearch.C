@@ -55,20 +55,23 @@ void Foam::beamToBeamContact::checkNew(const trackedPair& p)
     }
     OStringStream os;
     os  << "A new " << kind(p).rowName() << " contact of "
-        << pairName(p).c_str() << " (" << cells(p).c_str() << ") was found already"
-        << " penetrating by " << -k.gap << " m, " << -100*k.gap/R
+        << pairName(p).c_str() << " (" << cells(p).c_str()
+        << ") was found already penetrating by " << -k.gap << " m, "
+        << -100*k.gap/R
         << " % of the smaller radius " << R << " m";
     if (dynamic)
     {
         os  << ", more than penetrationWarning "
-            << settings_.penetrationWarning() << " of it, in a dynamic run: its penetration energy "
+            << settings_.penetrationWarning() << " of it, in a dynamic"
+            << " run: its penetration energy "
             << kind(p).forceLength(p)*law(p).energy(k.gap, p.lambda)
             << " J would be injected at once. The search did not see the"
             << " beams approach: closest points at an angle between the"
             << " kinds' (lineToLine maxAngle, pointToPoint minAngle; in a"
             << " plane, point contacts exist only at parallel tangents), or"
-            << " a kink of the centreline within a cell (a penalty above"
-            << " what the beams resolve: see the warning at the start)."
+            << " a kink of the centreline within a cell (shear of a soft"
+            << " beam, or a penalty above what the beams resolve: see the"
+            << " warning at the start)."
             << " Raise lineToLine maxAngle with pointToPoint minAngle above"
             << " the angle of the contact, lower the penalty, refine the"
             << " beams, or take smaller steps.";
