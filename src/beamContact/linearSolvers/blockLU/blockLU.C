@@ -12,6 +12,7 @@ License
 
 #include "blockLU.H"
 #include "denseBlocks.H"
+#include "sparseLU.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include <algorithm>
@@ -72,7 +73,9 @@ bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
             slotOfColumn_[cols_[s]] = s;
         }
 
-        for (label s = rowStart_[i]; s < diag_[i]; ++s)
+        // Eliminated by the pivot rows above it (all rows above, but in a
+        // partial factorisation's interface rows)
+        for (label s = rowStart_[i]; s < pivotEnd_[i]; ++s)
         {
             const label k = cols_[s];
             denseBlocks::multiply(&values_[36*s], &pivotInverse_[36*k], L);
@@ -93,6 +96,11 @@ bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
             slotOfColumn_[cols_[s]] = -1;
         }
 
+        // An interface row keeps its Schur complement blocks
+        if (i >= nPivots_)
+        {
+            continue;
+        }
         int pivotSign;
         if
         (
@@ -117,33 +125,51 @@ bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
 
 void Foam::beamLinearSolvers::blockLU::substitute()
 {
+    forward(x_);
+    back(x_);
+}
+
+
+void Foam::beamLinearSolvers::blockLU::forward
+(
+    UList<scalar>& x
+) const
+{
     const label n = diag_.size();
 
     // Forward substitution with the unit lower factor (row i accumulated
     // in a local array, which the compiler knows overlaps nothing)
-    scalar xi[6], y[6];
+    scalar xi[6];
     for (label i = 0; i < n; ++i)
     {
-        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
-        for (label s = rowStart_[i]; s < diag_[i]; ++s)
+        std::copy(&x[6*i], &x[6*i] + 6, xi);
+        for (label s = rowStart_[i]; s < pivotEnd_[i]; ++s)
         {
             denseBlocks::subtractProductVector
             (
-                &values_[36*s], &x_[6*cols_[s]], xi
+                &values_[36*s], &x[6*cols_[s]], xi
             );
         }
-        std::copy(xi, xi + 6, &x_[6*i]);
+        std::copy(xi, xi + 6, &x[6*i]);
     }
+}
 
+
+void Foam::beamLinearSolvers::blockLU::back
+(
+    UList<scalar>& x
+) const
+{
     // Back substitution with the upper factor
-    for (label i = n - 1; i >= 0; --i)
+    scalar xi[6], y[6];
+    for (label i = nPivots_ - 1; i >= 0; --i)
     {
-        std::copy(&x_[6*i], &x_[6*i] + 6, xi);
+        std::copy(&x[6*i], &x[6*i] + 6, xi);
         for (label s = diag_[i] + 1; s < rowStart_[i + 1]; ++s)
         {
             denseBlocks::subtractProductVector
             (
-                &values_[36*s], &x_[6*cols_[s]], xi
+                &values_[36*s], &x[6*cols_[s]], xi
             );
         }
         for (int a = 0; a < 6; ++a)
@@ -154,7 +180,60 @@ void Foam::beamLinearSolvers::blockLU::substitute()
                 y[a] += pivotInverse_[36*i + 6*a + b]*xi[b];
             }
         }
-        std::copy(y, y + 6, &x_[6*i]);
+        std::copy(y, y + 6, &x[6*i]);
+    }
+}
+
+
+void Foam::beamLinearSolvers::blockLU::forwardSubstitute
+(
+    UList<scalar>& x
+) const
+{
+    forward(x);
+}
+
+
+void Foam::beamLinearSolvers::blockLU::backSubstitute
+(
+    UList<scalar>& x
+) const
+{
+    back(x);
+}
+
+
+void Foam::beamLinearSolvers::blockLU::schurBlocks
+(
+    DynamicList<labelPair>& positions,
+    DynamicList<scalar>& values
+) const
+{
+    positions.clear();
+    values.clear();
+    for (label i = nPivots_; i < diag_.size(); ++i)
+    {
+        for (label s = pivotEnd_[i]; s < rowStart_[i + 1]; ++s)
+        {
+            positions.append(labelPair(i - nPivots_, cols_[s] - nPivots_));
+            for (label k = 36*s; k < 36*(s + 1); ++k)
+            {
+                values.append(values_[k]);
+            }
+        }
+    }
+}
+
+
+void Foam::beamLinearSolvers::blockLU::setInterface
+(
+    const boolList& isInterface
+)
+{
+    if (isInterface != interface_)
+    {
+        interface_ = isInterface;
+        reorder_ = true;
     }
 }
 
@@ -167,6 +246,8 @@ Foam::beamLinearSolvers::blockLU::blockLU(const dictionary& dict)
     analysedVersion_(-1),
     analysedEpoch_(-1),
     exact_(false),
+    reorder_(false),
+    nPivots_(0),
     sign_(0),
     fellBack_(false),
     factorised_(false),
@@ -187,6 +268,11 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
     factorised_ = false;
     if (!factoriseBlocks(system))
     {
+        if (!interface_.empty())
+        {
+            // A partial factorisation: the caller falls back
+            return false;
+        }
         if (!fallback_.valid())
         {
             WarningInFunction
@@ -194,9 +280,9 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
                 << " cells. Solving it, and any later one with a singular"
                 << " pivot block, by sparseLU" << endl;
 
-            dictionary dict;
-            dict.add("linearSolver", "sparseLU");
-            fallback_ = beamLinearSolver::New(dict);
+            // Made directly: New would wrap it in gathered in a parallel
+            // run, where blockLU itself may run on the master only
+            fallback_.reset(new sparseLU(dictionary()));
         }
         fellBack_ = true;
         return fallback_->factorise(system);
@@ -218,6 +304,12 @@ void Foam::beamLinearSolvers::blockLU::solveAgain
     {
         fallback_->solveAgain(Rn, Rm, dw, dpsi);
         return;
+    }
+    if (!interface_.empty())
+    {
+        FatalErrorInFunction
+            << "A partial factorisation (interface cells marked) solves"
+            << " by forwardSubstitute and backSubstitute" << abort(FatalError);
     }
     const label n = Rn.size();
 

@@ -27,6 +27,16 @@ Description
     across cells) instead, with a warning the first time; solve() returns
     false only if that fails too.
 
+    Partial factorisation (setInterface(), for schurComplement): the cells
+    marked interface are ordered last, the others (interior) by AMD on
+    their own graph, and only the interior rows are eliminated: the
+    trailing rows then hold the Schur complement
+    S = A_GG - A_GI A_II^-1 A_IG in the fill pattern (schurBlocks()), and
+    forwardSubstitute() / backSubstitute() reduce a right-hand side to the
+    interface and recover the interior from the interface solution. There
+    is no fallback in this mode: factorise() returns false at a singular
+    interior pivot block.
+
 Usage
     In the newton dictionary of system/fvSolution:
     \verbatim
@@ -45,6 +55,7 @@ SourceFiles
 
 #include "beamLinearSolver.H"
 #include "scalarList.H"
+#include "boolList.H"
 #include "DynamicList.H"
 #include "denseBlocks.H"
 
@@ -85,6 +96,20 @@ class blockLU
 
         //- Slot of the diagonal block of each row
         labelList diag_;
+
+        //- Partial factorisation: is a cell an interface cell (empty: a
+        //- full factorisation), and must the next factorise() analyse
+        //- (the marks changed)?
+        boolList interface_;
+        bool reorder_;
+
+        //- Number of rows eliminated (pivot rows): all in a full
+        //- factorisation, the interior ones in a partial one
+        label nPivots_;
+
+        //- End of the lower blocks of each row whose columns are pivot
+        //- rows (the diagonal slot for a pivot row)
+        labelList pivotEnd_;
 
         //- Slot of each block of the beamSystem (each its own), and the
         //- blocks of each factor row: blocksOfRow_[rowBlockStart_[i] ..
@@ -156,8 +181,15 @@ class blockLU
         __attribute__((target_clones("arch=x86-64-v3", "default")))
         bool factoriseBlocks(const beamSystem& system);
 
-        //- Forward and back substitution of x_ with the factors
+        //- Forward substitution of x with the unit lower factor of the
+        //- pivot columns, and back substitution of the pivot rows
         __attribute__((target_clones("arch=x86-64-v3", "default")))
+        void forward(UList<scalar>& x) const;
+
+        __attribute__((target_clones("arch=x86-64-v3", "default")))
+        void back(UList<scalar>& x) const;
+
+        //- Forward and back substitution of x_ with the factors
         void substitute();
 
 
@@ -200,6 +232,47 @@ public:
         {
             return analyses_;
         }
+
+
+    // Partial factorisation
+
+        //- Factorise only the cells not marked (interior), the marked ones
+        //- (interface) last; an empty list: the full factorisation. A
+        //- change of the marks makes the next factorise() analyse
+        void setInterface(const boolList& isInterface);
+
+        //- Cell of each position in the elimination order
+        const labelList& order() const
+        {
+            return order_;
+        }
+
+        //- Number of eliminated (interior) rows: the interface cells are
+        //- order()[nPivots() ..]
+        label nPivots() const
+        {
+            return nPivots_;
+        }
+
+        //- The Schur complement of the last partial factorisation: its
+        //- blocks (row, column) in positions of the interface
+        //- (order()[nPivots() + row] is the cell) and their values, 36 per
+        //- block (row-major 6x6, rows and columns dw then dpsi)
+        void schurBlocks
+        (
+            DynamicList<labelPair>& positions,
+            DynamicList<scalar>& values
+        ) const;
+
+        //- Forward substitution of x (6 per position of the elimination
+        //- order) with the unit lower factor of the pivot columns: the
+        //- interior part of x becomes L_II^-1 x_I, the interface part the
+        //- reduced right-hand side x_G - A_GI A_II^-1 x_I
+        void forwardSubstitute(UList<scalar>& x) const;
+
+        //- Back substitution of the interior rows of x, whose interface
+        //- part holds the interface solution
+        void backSubstitute(UList<scalar>& x) const;
 };
 
 

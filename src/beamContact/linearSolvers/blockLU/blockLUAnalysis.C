@@ -20,6 +20,7 @@ Description
 #include "error.H"
 #include "labelList.H"
 #include "ListOps.H"
+#include "boolList.H"
 
 #include <vector>
 #include <algorithm>
@@ -68,6 +69,63 @@ Foam::labelList approximateMinimumDegree
         FatalErrorInFunction
             << "SuiteSparse amd_order failed with status " << status
             << " on a graph of " << n << " cells" << exit(FatalError);
+    }
+    return order;
+}
+
+
+//- The interior cells (not marked) in the approximate-minimum-degree order
+//- of the graph between them, then the interface cells (marked) in
+//- ascending order
+Foam::labelList interiorFirstOrder
+(
+    const Foam::labelList& start,
+    const Foam::labelList& index,
+    const Foam::boolList& isInterface
+)
+{
+    using namespace Foam;
+    const label n = start.size() - 1;
+    labelList interior(n, -1);
+    labelList cellOfInterior(n);
+    label nInterior = 0;
+    for (label c = 0; c < n; ++c)
+    {
+        if (!isInterface[c])
+        {
+            cellOfInterior[nInterior] = c;
+            interior[c] = nInterior++;
+        }
+    }
+    labelList subStart(nInterior + 1, 0);
+    DynamicList<label> subIndex(index.size());
+    for (label i = 0; i < nInterior; ++i)
+    {
+        const label c = cellOfInterior[i];
+        for (label a = start[c]; a < start[c + 1]; ++a)
+        {
+            if (interior[index[a]] != -1)
+            {
+                subIndex.append(interior[index[a]]);
+            }
+        }
+        subStart[i + 1] = subIndex.size();
+    }
+    const labelList subOrder =
+        approximateMinimumDegree(subStart, labelList(std::move(subIndex)));
+
+    labelList order(n);
+    forAll(subOrder, i)
+    {
+        order[i] = cellOfInterior[subOrder[i]];
+    }
+    label next = nInterior;
+    for (label c = 0; c < n; ++c)
+    {
+        if (isInterface[c])
+        {
+            order[next++] = c;
+        }
     }
     return order;
 }
@@ -123,7 +181,22 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         index.setSize(end);
     }
 
-    order_ = approximateMinimumDegree(start, index);
+    if (interface_.empty())
+    {
+        order_ = approximateMinimumDegree(start, index);
+        nPivots_ = n;
+    }
+    else
+    {
+        if (interface_.size() != n)
+        {
+            FatalErrorInFunction
+                << "Interface marks of " << interface_.size()
+                << " cells for a system of " << n << abort(FatalError);
+        }
+        order_ = interiorFirstOrder(start, index, interface_);
+        nPivots_ = n - std::count(interface_.begin(), interface_.end(), true);
+    }
     labelList& rank = rank_;
     rank.setSize(n);
     forAll(order_, i)
@@ -202,6 +275,23 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
         cols_[diag_[i]] = i;
         next[i] = diag_[i] + 1;
     }
+    pivotEnd_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        pivotEnd_[i] =
+            i < nPivots_
+          ? diag_[i]
+          : label
+            (
+                std::lower_bound
+                (
+                    cols_.cdata() + rowStart_[i],
+                    cols_.cdata() + diag_[i],
+                    nPivots_
+                )
+              - cols_.cdata()
+            );
+    }
     // Row k > i lists i in its lower part: i's upper part gets k, in
     // increasing k
     for (label k = 0; k < n; ++k)
@@ -222,6 +312,7 @@ void Foam::beamLinearSolvers::blockLU::analyse(const beamSystem& system)
     analysedVersion_ = system.patternVersion();
     analysedEpoch_ = system.epoch();
     exact_ = true;
+    reorder_ = false;
     ++analyses_;
 
     if (debug)
@@ -278,7 +369,8 @@ void Foam::beamLinearSolvers::blockLU::prepare(const beamSystem& system)
     const bool sameEpoch = (system.epoch() == analysedEpoch_);
     if
     (
-        diag_.size() != system.nCells()
+        reorder_
+     || diag_.size() != system.nCells()
      || (!sameEpoch && !(exact_ && analysedVersion_ == system.patternVersion()))
     )
     {

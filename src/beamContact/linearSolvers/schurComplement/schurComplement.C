@@ -1,0 +1,320 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "schurComplement.H"
+#include "IPstream.H"
+#include "OPstream.H"
+#include "clockTime.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamLinearSolvers
+{
+    defineTypeNameAndDebug(schurComplement, 0);
+    addToRunTimeSelectionTable(beamLinearSolver, schurComplement, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::schurComplement::fallBack(beamSystem& system)
+{
+    if (!fallback_.valid())
+    {
+        WarningInFunction
+            << "Singular interior pivot block: the system needs pivoting"
+            << " across cells. Solving it, and any later one with a singular"
+            << " pivot block, by blockLU on the master (gathered)" << endl;
+
+        dictionary dict;
+        dict.add("linearSolver", "blockLU");
+        fallback_ = beamLinearSolver::New(dict);
+    }
+    fellBack_ = true;
+    const bool ok = fallback_->factorise(system);
+    sign_ = ok ? fallback_->determinantSign() : 0;
+    return ok;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::schurComplement::schurComplement
+(
+    const dictionary& dict
+)
+:
+    beamLinearSolver(),
+    offsets_(),
+    local_(),
+    epoch_(-1),
+    interior_(dictionary()),
+    fellBack_(false),
+    sign_(0),
+    commTime_(0),
+    interiorTime_(0),
+    interfaceTime_(0)
+{
+    // No coefficients: an entry in schurComplementCoeffs is an error
+    coeffs(dict, typeName, wordList());
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::schurComplement::~schurComplement()
+{
+    if (debug)
+    {
+        Pout<< type() << ": interior factorisation and substitutions "
+            << interiorTime_ << " s, interface system " << interfaceTime_
+            << " s, communication " << commTime_ << " s, "
+            << nInterface() << " interface cells of "
+            << (local_.valid() ? local_->nCells() : 0) << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
+{
+    clockTime timer;
+    fellBack_ = false;
+    sign_ = 0;
+    setOffsets(system.nCells());
+    exchange(system);
+    commTime_ += timer.timeIncrement();
+
+    // The interior of this rank
+    if (system.epoch() != epoch_)
+    {
+        local_->compact();
+    }
+    interior_.setInterface(isInterface_);
+    const bool ok = interior_.factorise(local_());
+    const label n = local_->nCells();
+    const label nPivots = interior_.nPivots();
+    const label start = offsets_[Pstream::myProcNo()];
+    labelList cells(n - nPivots);
+    forAll(cells, k)
+    {
+        cells[k] = start + interior_.order()[nPivots + k];
+    }
+    DynamicList<labelPair> schurPositions;
+    DynamicList<scalar> schurValues;
+    if (ok)
+    {
+        interior_.schurBlocks(schurPositions, schurValues);
+    }
+    x_.setSize(6*n);
+    interiorTime_ += timer.timeIncrement();
+
+    // (ok of all, sign) from the master; 2: fall back
+    labelPair result(0, 0);
+    if (!Pstream::master())
+    {
+        OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        os << ok << interior_.determinantSign() << cells << schurPositions
+           << schurValues << crossPositions_ << crossValues_;
+    }
+    else
+    {
+        const label nProcs = Pstream::nProcs();
+        bool allOk = ok;
+        label sign = interior_.determinantSign();
+        List<labelList> C(nProcs);
+        List<List<labelPair>> SP(nProcs), CP(nProcs);
+        List<scalarList> SV(nProcs);
+        List<List<tensor>> CV(nProcs);
+        C[0] = cells;
+        SP[0] = schurPositions;
+        SV[0] = schurValues;
+        CP[0] = crossPositions_;
+        CV[0] = crossValues_;
+        for (label p = 1; p < nProcs; ++p)
+        {
+            IPstream is(Pstream::commsTypes::scheduled, p);
+            bool okP;
+            label signP;
+            is >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> CP[p] >> CV[p];
+            allOk = allOk && okP;
+            sign *= signP;
+        }
+        commTime_ += timer.timeIncrement();
+        if (allOk)
+        {
+            assembleInterface(C, SP, SV, CP, CV, system.epoch());
+            if (!interfaceSolver_.valid())
+            {
+                interfaceSolver_.reset(new blockLU(dictionary()));
+            }
+            label interfaceSign = 1;
+            bool solved = true;
+            if (interface_->nCells() > 0)
+            {
+                solved = interfaceSolver_->factorise(interface_());
+                interfaceSign = interfaceSolver_->determinantSign();
+            }
+            result = labelPair(solved, solved ? sign*interfaceSign : 0);
+        }
+        else
+        {
+            result = labelPair(2, 0);
+        }
+        interfaceTime_ += timer.timeIncrement();
+    }
+    epoch_ = system.epoch();
+    Pstream::scatter(result);
+    commTime_ += timer.timeIncrement();
+
+    if (result.first() == 2)
+    {
+        return fallBack(system);
+    }
+    sign_ = result.second();
+    return result.first() == 1;
+}
+
+
+void Foam::beamLinearSolvers::schurComplement::solveAgain
+(
+    const UList<vector>& Rn,
+    const UList<vector>& Rm,
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    if (fellBack_)
+    {
+        fallback_->solveAgain(Rn, Rm, dw, dpsi);
+        return;
+    }
+    clockTime timer;
+    const label me = Pstream::myProcNo();
+    const label start = offsets_[me];
+    const label n = local_->nCells();
+    const label nPivots = interior_.nPivots();
+    const labelList& order = interior_.order();
+
+    // Right-hand side -R of the local cells in elimination order, reduced
+    // to the interface
+    for (label i = 0; i < n; ++i)
+    {
+        const label c = start + order[i];
+        for (int a = 0; a < 3; ++a)
+        {
+            x_[6*i + a] = -Rn[c][a];
+            x_[6*i + 3 + a] = -Rm[c][a];
+        }
+    }
+    interior_.forwardSubstitute(x_);
+    interiorTime_ += timer.timeIncrement();
+
+    // The interface solution: reduced right-hand sides to the master, its
+    // solution of each rank's interface cells back
+    SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
+    if (!Pstream::master())
+    {
+        {
+            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            os << xG;
+        }
+        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        scalarList solution;
+        is >> solution;
+        xG = solution;
+    }
+    else
+    {
+        const label nProcs = Pstream::nProcs();
+        List<scalarList> g(nProcs);
+        g[0] = xG;
+        for (label p = 1; p < nProcs; ++p)
+        {
+            IPstream is(Pstream::commsTypes::scheduled, p);
+            is >> g[p];
+        }
+        commTime_ += timer.timeIncrement();
+        const label nG = interface_->nCells();
+        List<vector> rn(nG), rm(nG), xw, xpsi;
+        label k = 0;
+        for (const scalarList& gp : g)
+        {
+            for (label j = 0; j < gp.size()/6; ++j, ++k)
+            {
+                rn[k] = -vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
+                rm[k] = -vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
+            }
+        }
+        if (nG > 0)
+        {
+            interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
+        }
+        k = 0;
+        forAll(g, p)
+        {
+            scalarList& gp = g[p];
+            for (label j = 0; j < gp.size()/6; ++j, ++k)
+            {
+                for (int a = 0; a < 3; ++a)
+                {
+                    gp[6*j + a] = xw[k][a];
+                    gp[6*j + 3 + a] = xpsi[k][a];
+                }
+            }
+        }
+        interfaceTime_ += timer.timeIncrement();
+        for (label p = 1; p < nProcs; ++p)
+        {
+            OPstream os(Pstream::commsTypes::scheduled, p);
+            os << g[p];
+        }
+        xG = g[0];
+    }
+    commTime_ += timer.timeIncrement();
+
+    // The interior, and the corrections of the local cells
+    interior_.backSubstitute(x_);
+    List<List<vector>> parts(Pstream::nProcs());
+    List<vector>& mine = parts[me];
+    mine.setSize(2*n);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar* xi = &x_[6*i];
+        mine[order[i]] = vector(xi[0], xi[1], xi[2]);
+        mine[n + order[i]] = vector(xi[3], xi[4], xi[5]);
+    }
+    interiorTime_ += timer.timeIncrement();
+
+    // The corrections of all cells on every rank
+    Pstream::gatherList(parts);
+    Pstream::scatterList(parts);
+    const label nCells = offsets_.last();
+    dw.setSize(nCells);
+    dpsi.setSize(nCells);
+    forAll(parts, p)
+    {
+        const label np = parts[p].size()/2;
+        SubList<vector>(dw, np, offsets_[p]) = SubList<vector>(parts[p], np);
+        SubList<vector>(dpsi, np, offsets_[p]) =
+            SubList<vector>(parts[p], np, np);
+    }
+    commTime_ += timer.timeIncrement();
+}
+
+
+// ************************************************************************* //
