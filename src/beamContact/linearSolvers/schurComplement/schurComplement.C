@@ -50,6 +50,101 @@ bool Foam::beamLinearSolvers::schurComplement::fallBack(beamSystem& system)
 }
 
 
+void Foam::beamLinearSolvers::schurComplement::reduce
+(
+    const UList<vector>& Rn,
+    const UList<vector>& Rm
+)
+{
+    const label start = offsets_[Pstream::myProcNo()];
+    const labelList& order = interior_.order();
+    forAll(order, i)
+    {
+        const label c = start + order[i];
+        for (int a = 0; a < 3; ++a)
+        {
+            x_[6*i + a] = -Rn[c][a];
+            x_[6*i + 3 + a] = -Rm[c][a];
+        }
+    }
+    interior_.forwardSubstitute(x_);
+}
+
+
+void Foam::beamLinearSolvers::schurComplement::solveInterface
+(
+    List<scalarList>& g
+)
+{
+    const label nG = interface_->nCells();
+    if (nG == 0)
+    {
+        return;
+    }
+    List<vector> rn(nG), rm(nG), xw, xpsi;
+    label k = 0;
+    for (const scalarList& gp : g)
+    {
+        for (label j = 0; j < gp.size()/6; ++j, ++k)
+        {
+            rn[k] = -vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
+            rm[k] = -vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
+        }
+    }
+    interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
+    k = 0;
+    for (scalarList& gp : g)
+    {
+        for (label j = 0; j < gp.size()/6; ++j, ++k)
+        {
+            for (int a = 0; a < 3; ++a)
+            {
+                gp[6*j + a] = xw[k][a];
+                gp[6*j + 3 + a] = xpsi[k][a];
+            }
+        }
+    }
+}
+
+
+void Foam::beamLinearSolvers::schurComplement::finish
+(
+    List<vector>& dw,
+    List<vector>& dpsi
+)
+{
+    clockTime timer;
+    interior_.backSubstitute(x_);
+    const label n = local_->nCells();
+    const labelList& order = interior_.order();
+    List<List<vector>> parts(Pstream::nProcs());
+    List<vector>& mine = parts[Pstream::myProcNo()];
+    mine.setSize(2*n);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar* xi = &x_[6*i];
+        mine[order[i]] = vector(xi[0], xi[1], xi[2]);
+        mine[n + order[i]] = vector(xi[3], xi[4], xi[5]);
+    }
+    interiorTime_ += timer.timeIncrement();
+
+    // The corrections of all cells on every rank
+    Pstream::gatherList(parts);
+    Pstream::scatterList(parts);
+    const label nCells = offsets_.last();
+    dw.setSize(nCells);
+    dpsi.setSize(nCells);
+    forAll(parts, p)
+    {
+        const label np = parts[p].size()/2;
+        SubList<vector>(dw, np, offsets_[p]) = SubList<vector>(parts[p], np);
+        SubList<vector>(dpsi, np, offsets_[p]) =
+            SubList<vector>(parts[p], np, np);
+    }
+    commTime_ += timer.timeIncrement();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beamLinearSolvers::schurComplement::schurComplement
@@ -62,6 +157,7 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     local_(),
     epoch_(-1),
     interior_(dictionary()),
+    pending_(false),
     fellBack_(false),
     sign_(0),
     commTime_(0),
@@ -94,12 +190,14 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
 {
     clockTime timer;
     fellBack_ = false;
+    pending_ = false;
     sign_ = 0;
     setOffsets(system.nCells());
     exchange(system);
     commTime_ += timer.timeIncrement();
 
-    // The interior of this rank
+    // The interior of this rank, and the system's own right-hand side
+    // reduced to the interface (the solve that follows, most of the time)
     if (system.epoch() != epoch_)
     {
         local_->compact();
@@ -116,20 +214,36 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     }
     DynamicList<labelPair> schurPositions;
     DynamicList<scalar> schurValues;
+    x_.setSize(6*n);
+    x_ = 0;
     if (ok)
     {
         interior_.schurBlocks(schurPositions, schurValues);
+        reduce(system.Rn(), system.Rm());
     }
-    x_.setSize(6*n);
+    SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
     interiorTime_ += timer.timeIncrement();
 
-    // (ok of all, sign) from the master; 2: fall back
+    // To the master: the interior's success and sign, the interface cells,
+    // the Schur complement, the cross-rank blocks, the reduced right-hand
+    // side. Back: (0 failed, 1 factorised, 2 fall back; the sign) and the
+    // interface solution of the rank's cells
     labelPair result(0, 0);
     if (!Pstream::master())
     {
-        OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
-        os << ok << interior_.determinantSign() << cells << schurPositions
-           << schurValues << crossPositions_ << crossValues_;
+        {
+            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            os  << ok << interior_.determinantSign() << cells
+                << schurPositions << schurValues << crossPositions_
+                << crossValues_ << xG;
+        }
+        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        scalarList solution;
+        is >> result >> solution;
+        if (result.first() == 1)
+        {
+            xG = solution;
+        }
     }
     else
     {
@@ -138,19 +252,21 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         label sign = interior_.determinantSign();
         List<labelList> C(nProcs);
         List<List<labelPair>> SP(nProcs), CP(nProcs);
-        List<scalarList> SV(nProcs);
+        List<scalarList> SV(nProcs), g(nProcs);
         List<List<tensor>> CV(nProcs);
         C[0] = cells;
         SP[0] = schurPositions;
         SV[0] = schurValues;
         CP[0] = crossPositions_;
         CV[0] = crossValues_;
+        g[0] = xG;
         for (label p = 1; p < nProcs; ++p)
         {
             IPstream is(Pstream::commsTypes::scheduled, p);
             bool okP;
             label signP;
-            is >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> CP[p] >> CV[p];
+            is  >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> CP[p] >> CV[p]
+                >> g[p];
             allOk = allOk && okP;
             sign *= signP;
         }
@@ -162,12 +278,16 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             {
                 interfaceSolver_.reset(new blockLU(dictionary()));
             }
-            label interfaceSign = 1;
             bool solved = true;
+            label interfaceSign = 1;
             if (interface_->nCells() > 0)
             {
                 solved = interfaceSolver_->factorise(interface_());
                 interfaceSign = interfaceSolver_->determinantSign();
+            }
+            if (solved)
+            {
+                solveInterface(g);
             }
             result = labelPair(solved, solved ? sign*interfaceSign : 0);
         }
@@ -176,9 +296,17 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             result = labelPair(2, 0);
         }
         interfaceTime_ += timer.timeIncrement();
+        for (label p = 1; p < nProcs; ++p)
+        {
+            OPstream os(Pstream::commsTypes::scheduled, p);
+            os << result << g[p];
+        }
+        if (result.first() == 1)
+        {
+            xG = g[0];
+        }
     }
     epoch_ = system.epoch();
-    Pstream::scatter(result);
     commTime_ += timer.timeIncrement();
 
     if (result.first() == 2)
@@ -186,6 +314,13 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         return fallBack(system);
     }
     sign_ = result.second();
+    if (result.first() == 1)
+    {
+        // Kept for a solveAgain with the system's residuals
+        pending_ = true;
+        Rn_ = system.Rn();
+        Rm_ = system.Rm();
+    }
     return result.first() == 1;
 }
 
@@ -203,29 +338,24 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         fallback_->solveAgain(Rn, Rm, dw, dpsi);
         return;
     }
-    clockTime timer;
-    const label me = Pstream::myProcNo();
-    const label start = offsets_[me];
-    const label n = local_->nCells();
-    const label nPivots = interior_.nPivots();
-    const labelList& order = interior_.order();
-
-    // Right-hand side -R of the local cells in elimination order, reduced
-    // to the interface
-    for (label i = 0; i < n; ++i)
+    // The residuals of the factorised system (replicated: the same answer
+    // on every rank): its interface solution is in x_ already
+    if (pending_ && Rn == Rn_ && Rm == Rm_)
     {
-        const label c = start + order[i];
-        for (int a = 0; a < 3; ++a)
-        {
-            x_[6*i + a] = -Rn[c][a];
-            x_[6*i + 3 + a] = -Rm[c][a];
-        }
+        pending_ = false;
+        finish(dw, dpsi);
+        return;
     }
-    interior_.forwardSubstitute(x_);
+    pending_ = false;
+
+    clockTime timer;
+    reduce(Rn, Rm);
     interiorTime_ += timer.timeIncrement();
 
-    // The interface solution: reduced right-hand sides to the master, its
-    // solution of each rank's interface cells back
+    // The reduced right-hand sides to the master, its interface solution
+    // of each rank's cells back
+    const label n = local_->nCells();
+    const label nPivots = interior_.nPivots();
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
     if (!Pstream::master())
     {
@@ -249,34 +379,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
             is >> g[p];
         }
         commTime_ += timer.timeIncrement();
-        const label nG = interface_->nCells();
-        List<vector> rn(nG), rm(nG), xw, xpsi;
-        label k = 0;
-        for (const scalarList& gp : g)
-        {
-            for (label j = 0; j < gp.size()/6; ++j, ++k)
-            {
-                rn[k] = -vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
-                rm[k] = -vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
-            }
-        }
-        if (nG > 0)
-        {
-            interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
-        }
-        k = 0;
-        forAll(g, p)
-        {
-            scalarList& gp = g[p];
-            for (label j = 0; j < gp.size()/6; ++j, ++k)
-            {
-                for (int a = 0; a < 3; ++a)
-                {
-                    gp[6*j + a] = xw[k][a];
-                    gp[6*j + 3 + a] = xpsi[k][a];
-                }
-            }
-        }
+        solveInterface(g);
         interfaceTime_ += timer.timeIncrement();
         for (label p = 1; p < nProcs; ++p)
         {
@@ -286,34 +389,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         xG = g[0];
     }
     commTime_ += timer.timeIncrement();
-
-    // The interior, and the corrections of the local cells
-    interior_.backSubstitute(x_);
-    List<List<vector>> parts(Pstream::nProcs());
-    List<vector>& mine = parts[me];
-    mine.setSize(2*n);
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar* xi = &x_[6*i];
-        mine[order[i]] = vector(xi[0], xi[1], xi[2]);
-        mine[n + order[i]] = vector(xi[3], xi[4], xi[5]);
-    }
-    interiorTime_ += timer.timeIncrement();
-
-    // The corrections of all cells on every rank
-    Pstream::gatherList(parts);
-    Pstream::scatterList(parts);
-    const label nCells = offsets_.last();
-    dw.setSize(nCells);
-    dpsi.setSize(nCells);
-    forAll(parts, p)
-    {
-        const label np = parts[p].size()/2;
-        SubList<vector>(dw, np, offsets_[p]) = SubList<vector>(parts[p], np);
-        SubList<vector>(dpsi, np, offsets_[p]) =
-            SubList<vector>(parts[p], np, np);
-    }
-    commTime_ += timer.timeIncrement();
+    finish(dw, dpsi);
 }
 
 

@@ -112,6 +112,13 @@ class schurComplement
         //- Solution work array of the local cells, in elimination order
         scalarList x_;
 
+        //- Does x_ hold the interface solution for the residuals of the
+        //- last factorised system (Rn_, Rm_; the factorisation solves for
+        //- them, sparing a solve() two messages)?
+        bool pending_;
+        List<vector> Rn_;
+        List<vector> Rm_;
+
         //- The gathered blockLU for systems with a singular interior pivot
         //- block (made on demand), and was the last system solved by it?
         autoPtr<beamLinearSolver> fallback_;
@@ -155,6 +162,18 @@ class schurComplement
 
         //- The gathered blockLU for a system with a singular pivot block
         bool fallBack(beamSystem& system);
+
+        //- The right-hand side -R of the local cells into x_ (elimination
+        //- order), forward-substituted: its interface part reduced
+        void reduce(const UList<vector>& Rn, const UList<vector>& Rm);
+
+        //- Master: the interface solution for the reduced right-hand
+        //- sides of the ranks (in place, 6 per interface cell)
+        void solveInterface(List<scalarList>& g);
+
+        //- Back substitution of x_ (its interface part solved), and the
+        //- corrections of all cells on every rank
+        void finish(List<vector>& dw, List<vector>& dpsi);
 
 
 public:
