@@ -184,7 +184,37 @@ def case_pair(tutorial, name, entries=(), edit=None):
     return out
 
 
-def run_case(label, tutorial, name, ranks, time, entries=(), edit=None):
+def use_solver(case, entry):
+    """The newton dictionary's linearSolver entry set to entry (the text
+    after the keyword), added if absent."""
+    path = os.path.join(case, "system", "fvSolution")
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r"linearSolver\s+\w+\s*;", "linearSolver %s;" % entry,
+                      text)
+    if n == 0:
+        text, n = re.subn(r"(\nnewton\s*\{)", r"\1\n    linearSolver %s;"
+                          % entry, text)
+    assert n == 1, "no newton dictionary in %s" % path
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def run_schur(label, tutorial, name, serial, time, entries=(), edit=None):
+    """The case on 2 ranks with linearSolver schurComplement (the
+    distributed substructuring solve) against the serial blockLU run."""
+    c = bc.prepare(tutorial, "parallel_%s_schur" % name, entries)
+    if edit:
+        edit(c)
+    use_solver(c, "schurComplement")
+    debug_switch(c)
+    bc.run_parallel(c, 2)
+    compare(label + ", schurComplement", serial, c, 2, time)
+    return c
+
+
+def run_case(label, tutorial, name, ranks, time, entries=(), edit=None,
+             schur=True):
     serial, par = case_pair(tutorial, name, entries, edit)
     bc.run(serial)
     results = []
@@ -192,6 +222,8 @@ def run_case(label, tutorial, name, ranks, time, entries=(), edit=None):
         bc.run_parallel(par, n)
         compare(label, serial, par, n, time)
         results.append(par)
+    if schur:
+        run_schur(label, tutorial, name, serial, time, entries, edit)
     return serial, par
 
 
@@ -226,19 +258,8 @@ check(len(rows) > 0 and len(across) == len(rows) and not own1,
 
 # The distributed solver: MUMPS's LU of the matrix distributed over the
 # ranks (linearSolver petsc) against the serial blockLU run
-def use_petsc(case):
-    path = os.path.join(case, "system", "fvSolution")
-    with open(path) as f:
-        text = f.read()
-    text, n = re.subn(r"linearSolver\s+\w+\s*;",
-                      "linearSolver petsc; petscCoeffs { type direct; }", text)
-    assert n == 1, "no linearSolver entry in %s" % path
-    with open(path, "w") as f:
-        f.write(text)
-
-
 petscPar = bc.prepare("pointContact/net5x5", "parallel_net5x5_petsc")
-use_petsc(petscPar)
+use_solver(petscPar, "petsc; petscCoeffs { type direct; }")
 debug_switch(petscPar)
 bc.run_parallel(petscPar, 2)
 compare("net5x5, petsc direct", serial, petscPar, 2, "1")
@@ -345,15 +366,20 @@ def two_buckling(case):
 
 serial, par = case_pair("beams/simplySupported", "buckling", (),
                         two_buckling)
+schurPar = bc.prepare("beams/simplySupported", "parallel_buckling_schur")
+two_buckling(schurPar)
+debug_switch(schurPar)
+use_solver(schurPar, "schurComplement")
 bc.run(serial, ("beamMesh",))
 stops = []
-for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None)):
+for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None),
+               (schurPar, None)):
     if cmd is None:
-        bc.write_decompose_dict(par, 2)
-        bc.run(par, ("beamMesh", "beamDecompose"))
-        subprocess.call(["decomposePar", "-force", "-case", par],
+        bc.write_decompose_dict(c, 2)
+        bc.run(c, ("beamMesh", "beamDecompose"))
+        subprocess.call(["decomposePar", "-force", "-case", c],
                         stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-        cmd = bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", par]
+        cmd = bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", c]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
     with open(os.path.join(c, "log.beamContactFoam"), "w") as f:
@@ -361,19 +387,22 @@ for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None)):
     m = re.search(r"Critical point: (.*?) between the converged states of"
                   r" time (\S+) and (\S+):", " ".join(p.stdout.split()))
     stops.append((p.returncode, m.groups() if m else None))
-s_, p_ = bc.newton_steps(os.path.join(serial, "log.beamContactFoam")), \
-    bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
-worst = max(abs(x[0] - y[0])/a[0][0] for a, b in zip(s_, p_)
-            for x, y in zip(a, b))
-check(stops[0][1] is not None and stops[0] == stops[1]
-      and len(s_) == len(p_) and worst <= TOL,
-      "two buckling beams, 2 ranks: both stop (exit %d, %d) at the critical"
-      " point between t = %s and %s (%s), %d steps each, residuals within"
-      " %.1e (<= %g)" % (stops[0][0], stops[1][0],
-                         stops[0][1][1] if stops[0][1] else "?",
-                         stops[0][1][2] if stops[0][1] else "?",
-                         stops[0][1][0][:40] if stops[0][1] else "none",
-                         len(s_), worst, TOL))
+for k, (c, what) in enumerate(((par, ""), (schurPar,
+                                           ", schurComplement"))):
+    s_, p_ = bc.newton_steps(os.path.join(serial, "log.beamContactFoam")), \
+        bc.newton_steps(os.path.join(c, "log.beamContactFoam"))
+    worst = max(abs(x[0] - y[0])/a[0][0] for a, b in zip(s_, p_)
+                for x, y in zip(a, b))
+    check(stops[0][1] is not None and stops[0] == stops[k + 1]
+          and len(s_) == len(p_) and worst <= TOL,
+          "two buckling beams, 2 ranks%s: both stop (exit %d, %d) at the"
+          " critical point between t = %s and %s (%s), %d steps each,"
+          " residuals within %.1e (<= %g)"
+          % (what, stops[0][0], stops[k + 1][0],
+             stops[0][1][1] if stops[0][1] else "?",
+             stops[0][1][2] if stops[0][1] else "?",
+             stops[0][1][0][:40] if stops[0][1] else "none",
+             len(s_), worst, TOL))
 
 # The parallel tutorial (the 20 x 20 net), to t = 0.1 (its first row of
 # contacts from t = 0.07)
