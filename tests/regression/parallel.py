@@ -9,13 +9,17 @@ beamContactFoam -parallel) against the serial run of the same case:
   on the seabed (surface contact, one per rank) and two hairpins
   (self-contact, one per rank, to t = 1.8: in contact from 1.67), and the
   tutorial tutorials/parallel/net20x20 to t = 0.1, each to the end of
-  its (shortened) run.
+  its (shortened) run; each also with linearSolver schurComplement (the
+  distributed substructuring solve) on 2 ranks, against the serial
+  blockLU run (round-off: the sums of the elimination in another order).
 - Per case: the same steps, the same Newton iterations per step, the
   residual norms of every iteration (logged with 17 digits: the
   newtonSolver debug switch) equal within 1e-10 of the step's first
   residual; the same contacts.dat rows (active contacts: time, kind,
   beams, cells) with numbers within 1e-10 (relative to each column's
-  largest value); w and Lambda of uniform/beamState (17 digits) of the
+  largest value; a force component's to the largest force, xi's to its
+  range 1: a component or a closest-point parameter near zero carries the
+  round-off of its vector's size); w and Lambda of uniform/beamState (17 digits) of the
   last time within 1e-10 (of the beam length, of 1). The summed contact
   blocks of a pair across ranks are added in another order than in
   serial, so round-off may differ; 1e-10 leaves room for that and for
@@ -27,8 +31,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   within 1e-8, the issue's tolerance) ; foamToVTK runs on the
   reconstructed case.
 - The critical-point check (stopAtCriticalPoints, eigenvalue estimates by
-  solveAgain) on two round beams shortened past buckling, one per rank:
-  the same stop, the same residuals within 1e-10.
+  solveAgain) on two round beams shortened past buckling, one per rank,
+  gathered and schurComplement: the same stop, the same residuals within
+  1e-10.
 - Bad input: a decomposition that splits a beam, a missing processor
   directory, more ranks than processor directories, beamDecompose with
   method scotch or more ranks than beams, the nested augmented
@@ -135,6 +140,18 @@ def state_difference(a, b):
     return max(dw, dl)
 
 
+def column_scale(rows, h):
+    """The scale of a contacts.dat column: xi its range (1), a force
+    component the largest force (the normal force column, or the
+    component's own largest if larger), else the column's largest value."""
+    own = max(abs(r[h]) for r in rows) or 1.0
+    if h.startswith("xi"):
+        return max(1.0, own)
+    if h in ("fx", "fy", "fz", "ftx", "fty", "ftz"):
+        return max([own] + [abs(r["force"]) for r in rows])
+    return own
+
+
 def compare(label, serial, par, ranks, time):
     """The checks of one case: steps, iterations, residuals, contacts,
     final state."""
@@ -159,7 +176,7 @@ def compare(label, serial, par, ranks, time):
         worst = 0.0
         for h in rs[0] if rs else []:
             if isinstance(rs[0][h], float):
-                scale = max(abs(r[h]) for r in rs) or 1.0
+                scale = column_scale(rs, h)
                 worst = max([worst] + [abs(a[h] - b[h])/scale
                                        for a, b in zip(rs, rp)])
         check(same and worst <= TOL,

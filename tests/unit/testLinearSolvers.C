@@ -89,7 +89,7 @@ TEST_CASE
     "[linearSolver]"
 )
 {
-    for (const word type : {"sparseLU", "blockLU"})
+    for (const word type : {"sparseLU", "blockLU", "schurComplement"})
     {
         INFO(type);
         Random rnd(11);
@@ -189,7 +189,7 @@ TEST_CASE("a singular system is reported", "[linearSolver]")
 
     SECTION("a cell without stiffness")
     {
-        for (const word type : {"sparseLU", "blockLU"})
+        for (const word type : {"sparseLU", "blockLU", "schurComplement"})
         {
             beamSystem sys(2*n);
             fillSystem(sys, rnd, n);
@@ -215,6 +215,8 @@ TEST_CASE("a singular system is reported", "[linearSolver]")
         // Two cells coupled only through off-diagonal identity blocks: the
         // diagonal blocks are zero, so elimination needs pivoting across
         // cells. The solution of J dx = -R is dx_0 = -R_1, dx_1 = -R_0.
+        // schurComplement hands over to blockLU (gathered in parallel),
+        // which hands over to sparseLU
         beamSystem sys(2);
         for (const labelPair& p : {labelPair(0, 1), labelPair(1, 0)})
         {
@@ -232,7 +234,7 @@ TEST_CASE("a singular system is reported", "[linearSolver]")
         sys.addResidual(0, vector(1, 2, 3), vector(4, 5, 6));
         sys.addResidual(1, vector(7, 8, 9), vector(10, 11, 12));
 
-        for (const word type : {"sparseLU", "blockLU"})
+        for (const word type : {"sparseLU", "blockLU", "schurComplement"})
         {
             INFO(type);
             REQUIRE(newSolver(type)->solve(sys, dw, dpsi));
