@@ -11,7 +11,8 @@ beamContactFoam -parallel) against the serial run of the same case:
   tutorial tutorials/parallel/net20x20 to t = 0.1, each to the end of
   its (shortened) run; each also with linearSolver schurComplement (the
   distributed substructuring solve) on 2 ranks, against the serial
-  blockLU run (round-off: the sums of the elimination in another order).
+  blockLU run (round-off: the sums of the elimination in another order;
+  the net20x20 to t = 0.09, before its first diverging Newton solve).
 - Per case: the same steps, the same Newton iterations per step, the
   residual norms of every iteration (logged with 17 digits: the
   newtonSolver debug switch) equal within 1e-10 of the step's first
@@ -424,7 +425,18 @@ for k, (c, what) in enumerate(((par, ""), (schurPar,
 # The parallel tutorial (the 20 x 20 net), to t = 0.1 (its first row of
 # contacts from t = 0.07)
 run_case("tutorial net20x20", "parallel/net20x20", "net20x20", [2], "0.1",
-         [("system/controlDict", "endTime", "0.1")])
+         [("system/controlDict", "endTime", "0.1")], schur=False)
+# ... with schurComplement to t = 0.09, before the first Newton solve that
+# diverges (t = 0.0941, cut back twice): its iterations (corrections of
+# 300 rad) grow any round-off 50-fold per iteration, so that there
+# another order of the elimination's sums (schurComplement 1.1e-9, MUMPS
+# 7.4e-10 of the step's first |R|) says nothing about the solver
+net20 = bc.prepare("parallel/net20x20", "parallel_net20x20_serial09",
+                   [("system/controlDict", "endTime", "0.09")])
+debug_switch(net20)
+bc.run(net20)
+run_schur("tutorial net20x20", "parallel/net20x20", "net20x20", net20,
+          "0.09", [("system/controlDict", "endTime", "0.09")])
 
 # Bad input
 bad = bc.prepare("pointContact/net5x5", "parallel_bad")

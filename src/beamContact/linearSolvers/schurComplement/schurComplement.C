@@ -13,7 +13,6 @@ License
 #include "schurComplement.H"
 #include "IPstream.H"
 #include "OPstream.H"
-#include "clockTime.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -50,101 +49,6 @@ bool Foam::beamLinearSolvers::schurComplement::fallBack(beamSystem& system)
 }
 
 
-void Foam::beamLinearSolvers::schurComplement::reduce
-(
-    const UList<vector>& Rn,
-    const UList<vector>& Rm
-)
-{
-    const label start = offsets_[Pstream::myProcNo()];
-    const labelList& order = interior_.order();
-    forAll(order, i)
-    {
-        const label c = start + order[i];
-        for (int a = 0; a < 3; ++a)
-        {
-            x_[6*i + a] = -Rn[c][a];
-            x_[6*i + 3 + a] = -Rm[c][a];
-        }
-    }
-    interior_.forwardSubstitute(x_);
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::solveInterface
-(
-    List<scalarList>& g
-)
-{
-    const label nG = interface_->nCells();
-    if (nG == 0)
-    {
-        return;
-    }
-    List<vector> rn(nG), rm(nG), xw, xpsi;
-    label k = 0;
-    for (const scalarList& gp : g)
-    {
-        for (label j = 0; j < gp.size()/6; ++j, ++k)
-        {
-            rn[k] = -vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
-            rm[k] = -vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
-        }
-    }
-    interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
-    k = 0;
-    for (scalarList& gp : g)
-    {
-        for (label j = 0; j < gp.size()/6; ++j, ++k)
-        {
-            for (int a = 0; a < 3; ++a)
-            {
-                gp[6*j + a] = xw[k][a];
-                gp[6*j + 3 + a] = xpsi[k][a];
-            }
-        }
-    }
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::finish
-(
-    List<vector>& dw,
-    List<vector>& dpsi
-)
-{
-    clockTime timer;
-    interior_.backSubstitute(x_);
-    const label n = local_->nCells();
-    const labelList& order = interior_.order();
-    List<List<vector>> parts(Pstream::nProcs());
-    List<vector>& mine = parts[Pstream::myProcNo()];
-    mine.setSize(2*n);
-    for (label i = 0; i < n; ++i)
-    {
-        const scalar* xi = &x_[6*i];
-        mine[order[i]] = vector(xi[0], xi[1], xi[2]);
-        mine[n + order[i]] = vector(xi[3], xi[4], xi[5]);
-    }
-    interiorTime_ += timer.timeIncrement();
-
-    // The corrections of all cells on every rank
-    Pstream::gatherList(parts);
-    Pstream::scatterList(parts);
-    const label nCells = offsets_.last();
-    dw.setSize(nCells);
-    dpsi.setSize(nCells);
-    forAll(parts, p)
-    {
-        const label np = parts[p].size()/2;
-        SubList<vector>(dw, np, offsets_[p]) = SubList<vector>(parts[p], np);
-        SubList<vector>(dpsi, np, offsets_[p]) =
-            SubList<vector>(parts[p], np, np);
-    }
-    commTime_ += timer.timeIncrement();
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::beamLinearSolvers::schurComplement::schurComplement
@@ -176,8 +80,8 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
     if (debug)
     {
         Pout<< type() << ": interior factorisation and substitutions "
-            << interiorTime_ << " s, interface system " << interfaceTime_
-            << " s, communication " << commTime_ << " s, "
+            << interiorTime_ << " s CPU, interface system " << interfaceTime_
+            << " s CPU, communication " << commTime_ << " s wall, "
             << nInterface() << " interface cells of "
             << (local_.valid() ? local_->nCells() : 0) << endl;
     }
@@ -188,13 +92,13 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
 
 bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
 {
-    clockTime timer;
+    phaseTimer timer;
     fellBack_ = false;
     pending_ = false;
     sign_ = 0;
     setOffsets(system.nCells());
     exchange(system);
-    commTime_ += timer.timeIncrement();
+    commTime_ += timer.wall();
 
     // The interior of this rank, and the system's own right-hand side
     // reduced to the interface (the solve that follows, most of the time)
@@ -222,7 +126,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         reduce(system.Rn(), system.Rm());
     }
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
-    interiorTime_ += timer.timeIncrement();
+    interiorTime_ += timer.cpu();
 
     // To the master: the interior's success and sign, the interface cells,
     // the Schur complement, the cross-rank blocks, the reduced right-hand
@@ -270,7 +174,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             allOk = allOk && okP;
             sign *= signP;
         }
-        commTime_ += timer.timeIncrement();
+        commTime_ += timer.wall();
         if (allOk)
         {
             assembleInterface(C, SP, SV, CP, CV, system.epoch());
@@ -295,7 +199,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         {
             result = labelPair(2, 0);
         }
-        interfaceTime_ += timer.timeIncrement();
+        interfaceTime_ += timer.cpu();
         for (label p = 1; p < nProcs; ++p)
         {
             OPstream os(Pstream::commsTypes::scheduled, p);
@@ -307,7 +211,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         }
     }
     epoch_ = system.epoch();
-    commTime_ += timer.timeIncrement();
+    commTime_ += timer.wall();
 
     if (result.first() == 2)
     {
@@ -322,74 +226,6 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         Rm_ = system.Rm();
     }
     return result.first() == 1;
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::solveAgain
-(
-    const UList<vector>& Rn,
-    const UList<vector>& Rm,
-    List<vector>& dw,
-    List<vector>& dpsi
-)
-{
-    if (fellBack_)
-    {
-        fallback_->solveAgain(Rn, Rm, dw, dpsi);
-        return;
-    }
-    // The residuals of the factorised system (replicated: the same answer
-    // on every rank): its interface solution is in x_ already
-    if (pending_ && Rn == Rn_ && Rm == Rm_)
-    {
-        pending_ = false;
-        finish(dw, dpsi);
-        return;
-    }
-    pending_ = false;
-
-    clockTime timer;
-    reduce(Rn, Rm);
-    interiorTime_ += timer.timeIncrement();
-
-    // The reduced right-hand sides to the master, its interface solution
-    // of each rank's cells back
-    const label n = local_->nCells();
-    const label nPivots = interior_.nPivots();
-    SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
-    if (!Pstream::master())
-    {
-        {
-            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
-            os << xG;
-        }
-        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
-        scalarList solution;
-        is >> solution;
-        xG = solution;
-    }
-    else
-    {
-        const label nProcs = Pstream::nProcs();
-        List<scalarList> g(nProcs);
-        g[0] = xG;
-        for (label p = 1; p < nProcs; ++p)
-        {
-            IPstream is(Pstream::commsTypes::scheduled, p);
-            is >> g[p];
-        }
-        commTime_ += timer.timeIncrement();
-        solveInterface(g);
-        interfaceTime_ += timer.timeIncrement();
-        for (label p = 1; p < nProcs; ++p)
-        {
-            OPstream os(Pstream::commsTypes::scheduled, p);
-            os << g[p];
-        }
-        xG = g[0];
-    }
-    commTime_ += timer.timeIncrement();
-    finish(dw, dpsi);
 }
 
 

@@ -51,12 +51,14 @@ Usage
         linearSolver | schurComplement                     | yes      |
     \endtable
     With DebugSwitches { schurComplement 1; } every rank prints at the end
-    its seconds in the interior factorisation and substitutions, in the
-    interface system (master) and in communication.
+    its CPU seconds in the interior factorisation and substitutions and in
+    the interface system (master), and its wall-clock seconds in
+    communication.
 
 SourceFiles
     schurComplement.C
     schurComplementExchange.C
+    schurComplementSolve.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -65,6 +67,8 @@ SourceFiles
 
 #include "beamLinearSolver.H"
 #include "blockLU.H"
+#include "clockTime.H"
+#include "cpuTimeCxx.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -127,11 +131,41 @@ class schurComplement
         //- Sign of the determinant of the last factorisation
         label sign_;
 
-        //- Wall-clock seconds in communication, in the interior
-        //- factorisation and substitutions, in the interface system
+        //- Wall-clock seconds in communication, CPU seconds in the
+        //- interior factorisation and substitutions, in the interface
+        //- system
         scalar commTime_;
         scalar interiorTime_;
         scalar interfaceTime_;
+
+
+    // Private Classes
+
+        //- Wall-clock and CPU seconds of consecutive phases: communication
+        //- is timed by the wall clock, computation by the CPU time (on a
+        //- machine shared by more processes than cores the wall clock of a
+        //- computation counts the time others ran)
+        class phaseTimer
+        {
+            clockTime wall_;
+            cpuTimeCxx cpu_;
+
+        public:
+
+            //- Wall-clock seconds of the phase that ends
+            scalar wall()
+            {
+                cpu_.cpuTimeIncrement();
+                return wall_.timeIncrement();
+            }
+
+            //- CPU seconds of the phase that ends
+            scalar cpu()
+            {
+                wall_.timeIncrement();
+                return cpu_.cpuTimeIncrement();
+            }
+        };
 
 
     // Private Member Functions
