@@ -215,6 +215,13 @@ void Foam::beamLinearSolvers::blockLU::schurBlocks
     {
         for (label s = pivotEnd_[i]; s < rowStart_[i + 1]; ++s)
         {
+            // Fill of the interface rows' own elimination (which does not
+            // happen) stays zero: left out
+            const scalar* v = &values_[36*s];
+            if (std::all_of(v, v + 36, [](scalar a){ return a == 0; }))
+            {
+                continue;
+            }
             positions.append(labelPair(i - nPivots_, cols_[s] - nPivots_));
             for (label k = 36*s; k < 36*(s + 1); ++k)
             {

@@ -255,7 +255,8 @@ public:
         }
 
         //- The Schur complement of the last partial factorisation: its
-        //- blocks (row, column) in positions of the interface
+        //- blocks that are not zero (row, column) in positions of the
+        //- interface
         //- (order()[nPivots() + row] is the cell) and their values, 36 per
         //- block (row-major 6x6, rows and columns dw then dpsi)
         void schurBlocks

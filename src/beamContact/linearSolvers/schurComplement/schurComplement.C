@@ -83,7 +83,15 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
             << interiorTime_ << " s CPU, interface system " << interfaceTime_
             << " s CPU, communication " << commTime_ << " s wall, "
             << nInterface() << " interface cells of "
-            << (local_.valid() ? local_->nCells() : 0) << endl;
+            << (local_.valid() ? local_->nCells() : 0) << ", "
+            << interior_.analyses() << " analyses";
+        if (interface_.valid())
+        {
+            Pout<< "; interface system " << interface_->nCells()
+                << " cells, " << interface_->blocks().size() << " blocks, "
+                << interfaceSolver_->analyses() << " analyses";
+        }
+        Pout<< endl;
     }
 }
 
