@@ -29,7 +29,11 @@ Description
     - A solve: forward substitution on each rank's interior, the reduced
       right-hand sides to the master, its interface solution back to the
       ranks, back substitution of the interior, and the corrections of all
-      cells to every rank (the state is replicated).
+      cells to every rank (one MPI_Allgatherv: the state is replicated).
+      The factorisation sends the reduced right-hand side of the system's
+      own residuals along with the Schur complement, and gets the interface
+      solution back with the result: a solve() takes four message rounds
+      (the exchange's two, the master's, the allgather).
     - The sign of the determinant: the product of the interior pivot
       blocks' signs of all ranks and of the interface system's.
     - A singular interior pivot block on any rank: the system (and any

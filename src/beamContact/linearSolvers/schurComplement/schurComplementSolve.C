@@ -20,6 +20,10 @@ Description
 #include "IPstream.H"
 #include "OPstream.H"
 
+#include <mpi.h>
+#include <vector>
+#include <algorithm>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::beamLinearSolvers::schurComplement::reduce
@@ -87,31 +91,39 @@ void Foam::beamLinearSolvers::schurComplement::finish
 {
     phaseTimer timer;
     interior_.backSubstitute(x_);
-    const label n = local_->nCells();
+    const label start = offsets_[Pstream::myProcNo()];
     const labelList& order = interior_.order();
-    List<List<vector>> parts(Pstream::nProcs());
-    List<vector>& mine = parts[Pstream::myProcNo()];
-    mine.setSize(2*n);
-    for (label i = 0; i < n; ++i)
+    const label nCells = offsets_.last();
+    scalarList all(6*nCells);
+    forAll(order, i)
     {
-        const scalar* xi = &x_[6*i];
-        mine[order[i]] = vector(xi[0], xi[1], xi[2]);
-        mine[n + order[i]] = vector(xi[3], xi[4], xi[5]);
+        std::copy(&x_[6*i], &x_[6*i] + 6, &all[6*(start + order[i])]);
     }
     interiorTime_ += timer.cpu();
 
-    // The corrections of all cells on every rank
-    Pstream::gatherList(parts);
-    Pstream::scatterList(parts);
-    const label nCells = offsets_.last();
+    // The corrections of all cells on every rank: one MPI_Allgatherv
+    if (Pstream::parRun())
+    {
+        const label nProcs = Pstream::nProcs();
+        std::vector<int> counts(nProcs), displacements(nProcs);
+        for (label p = 0; p < nProcs; ++p)
+        {
+            counts[p] = 6*(offsets_[p + 1] - offsets_[p]);
+            displacements[p] = 6*offsets_[p];
+        }
+        MPI_Allgatherv
+        (
+            MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, all.data(), counts.data(),
+            displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD
+        );
+    }
     dw.setSize(nCells);
     dpsi.setSize(nCells);
-    forAll(parts, p)
+    for (label c = 0; c < nCells; ++c)
     {
-        const label np = parts[p].size()/2;
-        SubList<vector>(dw, np, offsets_[p]) = SubList<vector>(parts[p], np);
-        SubList<vector>(dpsi, np, offsets_[p]) =
-            SubList<vector>(parts[p], np, np);
+        const scalar* xc = &all[6*c];
+        dw[c] = vector(xc[0], xc[1], xc[2]);
+        dpsi[c] = vector(xc[3], xc[4], xc[5]);
     }
     commTime_ += timer.wall();
 }
