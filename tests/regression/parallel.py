@@ -12,7 +12,8 @@ beamContactFoam -parallel) against the serial run of the same case:
   its (shortened) run; each also with linearSolver schurComplement (the
   distributed substructuring solve) on 2 ranks, against the serial
   blockLU run (round-off: the sums of the elimination in another order;
-  the net20x20 to t = 0.09, before its first diverging Newton solve).
+  for the net20x20 the same Newton solves cut back, whose residuals are
+  not compared: the diverging iterations amplify round-off).
 - Per case: the same steps, the same Newton iterations per step, the
   residual norms of every iteration (logged with 17 digits: the
   newtonSolver debug switch) equal within 1e-10 of the step's first
@@ -153,21 +154,45 @@ def column_scale(rows, h):
     return own
 
 
-def compare(label, serial, par, ranks, time):
+def cut_back(log):
+    """Indices (in bc.newton_steps order) of the Newton solves that were
+    cut back (diverged or did not converge)."""
+    out, n = set(), -1
+    with open(log) as f:
+        for line in f:
+            if re.search(r"Newton iteration 1:", line):
+                n += 1
+            elif line.lstrip().startswith("Cut back:"):
+                out.add(n)
+    return out
+
+
+def compare(label, serial, par, ranks, time, converged_only=False):
     """The checks of one case: steps, iterations, residuals, contacts,
-    final state."""
+    final state. converged_only: the residuals of the solves that were cut
+    back (the same in both runs) are not compared (printed)."""
     s = bc.newton_steps(os.path.join(serial, "log.beamContactFoam"))
     p = bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
     iters = [len(x) for x in s] == [len(x) for x in p]
-    worst = 0.0
-    for a, b in zip(s, p):
+    cut = cut_back(os.path.join(serial, "log.beamContactFoam"))
+    same_cut = cut == cut_back(os.path.join(par, "log.beamContactFoam"))
+    worst = worst_cut = 0.0
+    for k, (a, b) in enumerate(zip(s, p)):
         for x, y in zip(a, b):
-            worst = max(worst, abs(x[0] - y[0])/a[0][0])
-    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0,
+            d = abs(x[0] - y[0])/a[0][0]
+            if converged_only and k in cut:
+                worst_cut = max(worst_cut, d)
+            else:
+                worst = max(worst, d)
+    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0
+          and same_cut,
           "%s, %d ranks: %d/%d steps, same iterations per step %s (%d in"
-          " all), residuals within %.1e of the step's first (<= %g)"
+          " all), the same %d solves cut back %s, residuals within %.1e of"
+          " the step's first (<= %g)%s"
           % (label, ranks, len(p), len(s), iters, sum(len(x) for x in s),
-             worst, TOL))
+             len(cut), same_cut, worst, TOL,
+             "; in the solves cut back (not compared) %.1e" % worst_cut
+             if converged_only else ""))
     cs = os.path.join(serial, "postProcessing", "0", "contacts.dat")
     if os.path.exists(cs):
         rs, rp = bc.contacts(serial), bc.contacts(par)
@@ -218,7 +243,8 @@ def use_solver(case, entry):
         f.write(text)
 
 
-def run_schur(label, tutorial, name, serial, time, entries=(), edit=None):
+def run_schur(label, tutorial, name, serial, time, entries=(), edit=None,
+              converged_only=False):
     """The case on 2 ranks with linearSolver schurComplement (the
     distributed substructuring solve) against the serial blockLU run."""
     c = bc.prepare(tutorial, "parallel_%s_schur" % name, entries)
@@ -227,7 +253,7 @@ def run_schur(label, tutorial, name, serial, time, entries=(), edit=None):
     use_solver(c, "schurComplement")
     debug_switch(c)
     bc.run_parallel(c, 2)
-    compare(label + ", schurComplement", serial, c, 2, time)
+    compare(label + ", schurComplement", serial, c, 2, time, converged_only)
     return c
 
 
@@ -424,19 +450,18 @@ for k, (c, what) in enumerate(((par, ""), (schurPar,
 
 # The parallel tutorial (the 20 x 20 net), to t = 0.1 (its first row of
 # contacts from t = 0.07)
-run_case("tutorial net20x20", "parallel/net20x20", "net20x20", [2], "0.1",
-         [("system/controlDict", "endTime", "0.1")], schur=False)
-# ... with schurComplement to t = 0.09, before the first Newton solve that
-# diverges (t = 0.0941, cut back twice): its iterations (corrections of
-# 300 rad) grow any round-off 50-fold per iteration, so that there
-# another order of the elimination's sums (schurComplement 1.1e-9, MUMPS
-# 7.4e-10 of the step's first |R|) says nothing about the solver
-net20 = bc.prepare("parallel/net20x20", "parallel_net20x20_serial09",
-                   [("system/controlDict", "endTime", "0.09")])
-debug_switch(net20)
-bc.run(net20)
-run_schur("tutorial net20x20", "parallel/net20x20", "net20x20", net20,
-          "0.09", [("system/controlDict", "endTime", "0.09")])
+serial, par = run_case("tutorial net20x20", "parallel/net20x20", "net20x20",
+                       [2], "0.1", [("system/controlDict", "endTime", "0.1")],
+                       schur=False)
+# ... with schurComplement, but for the residuals of the Newton solves that
+# diverge where the contacts come on (t = 0.0941 and 0.0926, cut back; the
+# same in both runs): their iterations (corrections of 300 rad) grow any
+# round-off 50-fold per iteration, so that there another order of the
+# elimination's sums (schurComplement 1.1e-9, MUMPS 7.4e-10 of the step's
+# first |R|) says nothing about the solver
+run_schur("tutorial net20x20", "parallel/net20x20", "net20x20", serial,
+          "0.1", [("system/controlDict", "endTime", "0.1")],
+          converged_only=True)
 
 # Bad input
 bad = bc.prepare("pointContact/net5x5", "parallel_bad")
