@@ -20,15 +20,16 @@ Description
     sibling() makes another of the same kind for a second system of the
     same cells (the second tangent of the nested multiplier update).
 
-    In a distributed run (linearSolver petsc with -parallel) every process
-    holds a system of all (global) cells with its part of the blocks, the
-    matrix being the sum of the parts; setOwnedCells() names the cells whose
-    rows a process owns. Serial solvers ignore it.
+    In a distributed run (linearSolver petsc or schurComplement with
+    -parallel) every process holds a system of all (global) cells with its
+    part of the blocks, the matrix being the sum of the parts;
+    setOwnedCells() names the cells whose rows a process owns. Serial
+    solvers ignore it.
 
 Usage
     \table
         Property     | Description                       | Required | Default
-        linearSolver | blockLU, sparseLU or petsc        | no       | blockLU
+        linearSolver | blockLU, sparseLU, petsc or schurComplement | no | blockLU
         <linearSolver>Coeffs | options of the solver (petsc: petsc.H) | no | none
     \endtable
 
