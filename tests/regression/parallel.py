@@ -9,13 +9,19 @@ beamContactFoam -parallel) against the serial run of the same case:
   on the seabed (surface contact, one per rank) and two hairpins
   (self-contact, one per rank, to t = 1.8: in contact from 1.67), and the
   tutorial tutorials/parallel/net20x20 to t = 0.1, each to the end of
-  its (shortened) run.
+  its (shortened) run; each also with linearSolver schurComplement (the
+  distributed substructuring solve) on 2 ranks, against the serial
+  blockLU run (round-off: the sums of the elimination in another order;
+  for the net20x20 the same Newton solves cut back, whose residuals are
+  not compared: the diverging iterations amplify round-off).
 - Per case: the same steps, the same Newton iterations per step, the
   residual norms of every iteration (logged with 17 digits: the
   newtonSolver debug switch) equal within 1e-10 of the step's first
   residual; the same contacts.dat rows (active contacts: time, kind,
   beams, cells) with numbers within 1e-10 (relative to each column's
-  largest value); w and Lambda of uniform/beamState (17 digits) of the
+  largest value; a force component's to the largest force, xi's to its
+  range 1: a component or a closest-point parameter near zero carries the
+  round-off of its vector's size); w and Lambda of uniform/beamState (17 digits) of the
   last time within 1e-10 (of the beam length, of 1). The summed contact
   blocks of a pair across ranks are added in another order than in
   serial, so round-off may differ; 1e-10 leaves room for that and for
@@ -27,8 +33,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   within 1e-8, the issue's tolerance) ; foamToVTK runs on the
   reconstructed case.
 - The critical-point check (stopAtCriticalPoints, eigenvalue estimates by
-  solveAgain) on two round beams shortened past buckling, one per rank:
-  the same stop, the same residuals within 1e-10.
+  solveAgain) on two round beams shortened past buckling, one per rank,
+  gathered and schurComplement: the same stop, the same residuals within
+  1e-10.
 - Bad input: a decomposition that splits a beam, a missing processor
   directory, more ranks than processor directories, beamDecompose with
   method scotch or more ranks than beams, the nested augmented
@@ -135,21 +142,57 @@ def state_difference(a, b):
     return max(dw, dl)
 
 
-def compare(label, serial, par, ranks, time):
+def column_scale(rows, h):
+    """The scale of a contacts.dat column: xi its range (1), a force
+    component the largest force (the normal force column, or the
+    component's own largest if larger), else the column's largest value."""
+    own = max(abs(r[h]) for r in rows) or 1.0
+    if h.startswith("xi"):
+        return max(1.0, own)
+    if h in ("fx", "fy", "fz", "ftx", "fty", "ftz"):
+        return max([own] + [abs(r["force"]) for r in rows])
+    return own
+
+
+def cut_back(log):
+    """Indices (in bc.newton_steps order) of the Newton solves that were
+    cut back (diverged or did not converge)."""
+    out, n = set(), -1
+    with open(log) as f:
+        for line in f:
+            if re.search(r"Newton iteration 1:", line):
+                n += 1
+            elif line.lstrip().startswith("Cut back:"):
+                out.add(n)
+    return out
+
+
+def compare(label, serial, par, ranks, time, converged_only=False):
     """The checks of one case: steps, iterations, residuals, contacts,
-    final state."""
+    final state. converged_only: the residuals of the solves that were cut
+    back (the same in both runs) are not compared (printed)."""
     s = bc.newton_steps(os.path.join(serial, "log.beamContactFoam"))
     p = bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
     iters = [len(x) for x in s] == [len(x) for x in p]
-    worst = 0.0
-    for a, b in zip(s, p):
+    cut = cut_back(os.path.join(serial, "log.beamContactFoam"))
+    same_cut = cut == cut_back(os.path.join(par, "log.beamContactFoam"))
+    worst = worst_cut = 0.0
+    for k, (a, b) in enumerate(zip(s, p)):
         for x, y in zip(a, b):
-            worst = max(worst, abs(x[0] - y[0])/a[0][0])
-    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0,
+            d = abs(x[0] - y[0])/a[0][0]
+            if converged_only and k in cut:
+                worst_cut = max(worst_cut, d)
+            else:
+                worst = max(worst, d)
+    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0
+          and same_cut,
           "%s, %d ranks: %d/%d steps, same iterations per step %s (%d in"
-          " all), residuals within %.1e of the step's first (<= %g)"
+          " all), the same %d solves cut back %s, residuals within %.1e of"
+          " the step's first (<= %g)%s"
           % (label, ranks, len(p), len(s), iters, sum(len(x) for x in s),
-             worst, TOL))
+             len(cut), same_cut, worst, TOL,
+             "; in the solves cut back (not compared) %.1e" % worst_cut
+             if converged_only else ""))
     cs = os.path.join(serial, "postProcessing", "0", "contacts.dat")
     if os.path.exists(cs):
         rs, rp = bc.contacts(serial), bc.contacts(par)
@@ -159,7 +202,7 @@ def compare(label, serial, par, ranks, time):
         worst = 0.0
         for h in rs[0] if rs else []:
             if isinstance(rs[0][h], float):
-                scale = max(abs(r[h]) for r in rs) or 1.0
+                scale = column_scale(rs, h)
                 worst = max([worst] + [abs(a[h] - b[h])/scale
                                        for a, b in zip(rs, rp)])
         check(same and worst <= TOL,
@@ -184,7 +227,38 @@ def case_pair(tutorial, name, entries=(), edit=None):
     return out
 
 
-def run_case(label, tutorial, name, ranks, time, entries=(), edit=None):
+def use_solver(case, entry):
+    """The newton dictionary's linearSolver entry set to entry (the text
+    after the keyword), added if absent."""
+    path = os.path.join(case, "system", "fvSolution")
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r"linearSolver\s+\w+\s*;", "linearSolver %s;" % entry,
+                      text)
+    if n == 0:
+        text, n = re.subn(r"(\nnewton\s*\{)", r"\1\n    linearSolver %s;"
+                          % entry, text)
+    assert n == 1, "no newton dictionary in %s" % path
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def run_schur(label, tutorial, name, serial, time, entries=(), edit=None,
+              converged_only=False):
+    """The case on 2 ranks with linearSolver schurComplement (the
+    distributed substructuring solve) against the serial blockLU run."""
+    c = bc.prepare(tutorial, "parallel_%s_schur" % name, entries)
+    if edit:
+        edit(c)
+    use_solver(c, "schurComplement")
+    debug_switch(c)
+    bc.run_parallel(c, 2)
+    compare(label + ", schurComplement", serial, c, 2, time, converged_only)
+    return c
+
+
+def run_case(label, tutorial, name, ranks, time, entries=(), edit=None,
+             schur=True):
     serial, par = case_pair(tutorial, name, entries, edit)
     bc.run(serial)
     results = []
@@ -192,6 +266,8 @@ def run_case(label, tutorial, name, ranks, time, entries=(), edit=None):
         bc.run_parallel(par, n)
         compare(label, serial, par, n, time)
         results.append(par)
+    if schur:
+        run_schur(label, tutorial, name, serial, time, entries, edit)
     return serial, par
 
 
@@ -226,19 +302,8 @@ check(len(rows) > 0 and len(across) == len(rows) and not own1,
 
 # The distributed solver: MUMPS's LU of the matrix distributed over the
 # ranks (linearSolver petsc) against the serial blockLU run
-def use_petsc(case):
-    path = os.path.join(case, "system", "fvSolution")
-    with open(path) as f:
-        text = f.read()
-    text, n = re.subn(r"linearSolver\s+\w+\s*;",
-                      "linearSolver petsc; petscCoeffs { type direct; }", text)
-    assert n == 1, "no linearSolver entry in %s" % path
-    with open(path, "w") as f:
-        f.write(text)
-
-
 petscPar = bc.prepare("pointContact/net5x5", "parallel_net5x5_petsc")
-use_petsc(petscPar)
+use_solver(petscPar, "petsc; petscCoeffs { type direct; }")
 debug_switch(petscPar)
 bc.run_parallel(petscPar, 2)
 compare("net5x5, petsc direct", serial, petscPar, 2, "1")
@@ -345,15 +410,20 @@ def two_buckling(case):
 
 serial, par = case_pair("beams/simplySupported", "buckling", (),
                         two_buckling)
+schurPar = bc.prepare("beams/simplySupported", "parallel_buckling_schur")
+two_buckling(schurPar)
+debug_switch(schurPar)
+use_solver(schurPar, "schurComplement")
 bc.run(serial, ("beamMesh",))
 stops = []
-for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None)):
+for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None),
+               (schurPar, None)):
     if cmd is None:
-        bc.write_decompose_dict(par, 2)
-        bc.run(par, ("beamMesh", "beamDecompose"))
-        subprocess.call(["decomposePar", "-force", "-case", par],
+        bc.write_decompose_dict(c, 2)
+        bc.run(c, ("beamMesh", "beamDecompose"))
+        subprocess.call(["decomposePar", "-force", "-case", c],
                         stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-        cmd = bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", par]
+        cmd = bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", c]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
     with open(os.path.join(c, "log.beamContactFoam"), "w") as f:
@@ -361,24 +431,37 @@ for c, cmd in ((serial, ["beamContactFoam", "-case", serial]), (par, None)):
     m = re.search(r"Critical point: (.*?) between the converged states of"
                   r" time (\S+) and (\S+):", " ".join(p.stdout.split()))
     stops.append((p.returncode, m.groups() if m else None))
-s_, p_ = bc.newton_steps(os.path.join(serial, "log.beamContactFoam")), \
-    bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
-worst = max(abs(x[0] - y[0])/a[0][0] for a, b in zip(s_, p_)
-            for x, y in zip(a, b))
-check(stops[0][1] is not None and stops[0] == stops[1]
-      and len(s_) == len(p_) and worst <= TOL,
-      "two buckling beams, 2 ranks: both stop (exit %d, %d) at the critical"
-      " point between t = %s and %s (%s), %d steps each, residuals within"
-      " %.1e (<= %g)" % (stops[0][0], stops[1][0],
-                         stops[0][1][1] if stops[0][1] else "?",
-                         stops[0][1][2] if stops[0][1] else "?",
-                         stops[0][1][0][:40] if stops[0][1] else "none",
-                         len(s_), worst, TOL))
+for k, (c, what) in enumerate(((par, ""), (schurPar,
+                                           ", schurComplement"))):
+    s_, p_ = bc.newton_steps(os.path.join(serial, "log.beamContactFoam")), \
+        bc.newton_steps(os.path.join(c, "log.beamContactFoam"))
+    worst = max(abs(x[0] - y[0])/a[0][0] for a, b in zip(s_, p_)
+                for x, y in zip(a, b))
+    check(stops[0][1] is not None and stops[0] == stops[k + 1]
+          and len(s_) == len(p_) and worst <= TOL,
+          "two buckling beams, 2 ranks%s: both stop (exit %d, %d) at the"
+          " critical point between t = %s and %s (%s), %d steps each,"
+          " residuals within %.1e (<= %g)"
+          % (what, stops[0][0], stops[k + 1][0],
+             stops[0][1][1] if stops[0][1] else "?",
+             stops[0][1][2] if stops[0][1] else "?",
+             stops[0][1][0][:40] if stops[0][1] else "none",
+             len(s_), worst, TOL))
 
 # The parallel tutorial (the 20 x 20 net), to t = 0.1 (its first row of
 # contacts from t = 0.07)
-run_case("tutorial net20x20", "parallel/net20x20", "net20x20", [2], "0.1",
-         [("system/controlDict", "endTime", "0.1")])
+serial, par = run_case("tutorial net20x20", "parallel/net20x20", "net20x20",
+                       [2], "0.1", [("system/controlDict", "endTime", "0.1")],
+                       schur=False)
+# ... with schurComplement, but for the residuals of the Newton solves that
+# diverge where the contacts come on (t = 0.0941 and 0.0926, cut back; the
+# same in both runs): their iterations (corrections of 300 rad) grow any
+# round-off 50-fold per iteration, so that there another order of the
+# elimination's sums (schurComplement 1.1e-9, MUMPS 7.4e-10 of the step's
+# first |R|) says nothing about the solver
+run_schur("tutorial net20x20", "parallel/net20x20", "net20x20", serial,
+          "0.1", [("system/controlDict", "endTime", "0.1")],
+          converged_only=True)
 
 # Bad input
 bad = bc.prepare("pointContact/net5x5", "parallel_bad")

@@ -1,0 +1,240 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | beamContact: finite volume beams in contact
+   \\    /   O peration     |
+    \\  /    A nd           | Copyright (C) 2026 beamContact developers
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of beamContact, built on OpenFOAM, and is distributed
+    under the GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "schurComplement.H"
+#include "IPstream.H"
+#include "OPstream.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace beamLinearSolvers
+{
+    defineTypeNameAndDebug(schurComplement, 0);
+    addToRunTimeSelectionTable(beamLinearSolver, schurComplement, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::schurComplement::fallBack(beamSystem& system)
+{
+    if (!fallback_.valid())
+    {
+        WarningInFunction
+            << "Singular interior pivot block: the system needs pivoting"
+            << " across cells. Solving it, and any later one with a singular"
+            << " pivot block, by blockLU on the master (gathered)" << endl;
+
+        dictionary dict;
+        dict.add("linearSolver", "blockLU");
+        fallback_ = beamLinearSolver::New(dict);
+    }
+    fellBack_ = true;
+    const bool ok = fallback_->factorise(system);
+    sign_ = ok ? fallback_->determinantSign() : 0;
+    return ok;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::schurComplement::schurComplement
+(
+    const dictionary& dict
+)
+:
+    beamLinearSolver(),
+    offsets_(),
+    local_(),
+    epoch_(-1),
+    interior_(dictionary()),
+    pending_(false),
+    fellBack_(false),
+    sign_(0),
+    commTime_(0),
+    interiorTime_(0),
+    interfaceTime_(0)
+{
+    // No coefficients: an entry in schurComplementCoeffs is an error
+    coeffs(dict, typeName, wordList());
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::beamLinearSolvers::schurComplement::~schurComplement()
+{
+    if (debug)
+    {
+        Pout<< type() << ": interior factorisation and substitutions "
+            << interiorTime_ << " s CPU, interface system " << interfaceTime_
+            << " s CPU, communication " << commTime_ << " s wall, "
+            << nInterface() << " interface cells of "
+            << (local_.valid() ? local_->nCells() : 0) << ", "
+            << interior_.analyses() << " analyses";
+        if (interface_.valid())
+        {
+            Pout<< "; interface system " << interface_->nCells()
+                << " cells, " << interface_->blocks().size() << " blocks, "
+                << interfaceSolver_->analyses() << " analyses";
+        }
+        Pout<< endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
+{
+    phaseTimer timer;
+    fellBack_ = false;
+    pending_ = false;
+    sign_ = 0;
+    setOffsets(system.nCells());
+    exchange(system);
+    commTime_ += timer.wall();
+
+    // The interior of this rank, and the system's own right-hand side
+    // reduced to the interface (the solve that follows, most of the time)
+    if (system.epoch() != epoch_)
+    {
+        local_->compact();
+    }
+    interior_.setInterface(isInterface_);
+    const bool ok = interior_.factorise(local_());
+    const label n = local_->nCells();
+    const label nPivots = interior_.nPivots();
+    const label start = offsets_[Pstream::myProcNo()];
+    labelList cells(n - nPivots);
+    forAll(cells, k)
+    {
+        cells[k] = start + interior_.order()[nPivots + k];
+    }
+    DynamicList<labelPair> schurPositions;
+    DynamicList<scalar> schurValues;
+    x_.setSize(6*n);
+    x_ = 0;
+    if (ok)
+    {
+        interior_.schurBlocks(schurPositions, schurValues);
+        reduce(system.Rn(), system.Rm());
+    }
+    SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
+    interiorTime_ += timer.cpu();
+
+    // To the master: the interior's success and sign, the interface cells,
+    // the Schur complement, the cross-rank blocks, the reduced right-hand
+    // side. Back: (0 failed, 1 factorised, 2 fall back; the sign) and the
+    // interface solution of the rank's cells
+    labelPair result(0, 0);
+    if (!Pstream::master())
+    {
+        {
+            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            os  << ok << interior_.determinantSign() << cells
+                << schurPositions << schurValues << crossPositions_
+                << crossValues_ << xG;
+        }
+        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        scalarList solution;
+        is >> result >> solution;
+        if (result.first() == 1)
+        {
+            xG = solution;
+        }
+    }
+    else
+    {
+        const label nProcs = Pstream::nProcs();
+        bool allOk = ok;
+        label sign = interior_.determinantSign();
+        List<labelList> C(nProcs);
+        List<List<labelPair>> SP(nProcs), CP(nProcs);
+        List<scalarList> SV(nProcs), g(nProcs);
+        List<List<tensor>> CV(nProcs);
+        C[0] = cells;
+        SP[0] = schurPositions;
+        SV[0] = schurValues;
+        CP[0] = crossPositions_;
+        CV[0] = crossValues_;
+        g[0] = xG;
+        for (label p = 1; p < nProcs; ++p)
+        {
+            IPstream is(Pstream::commsTypes::scheduled, p);
+            bool okP;
+            label signP;
+            is  >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> CP[p] >> CV[p]
+                >> g[p];
+            allOk = allOk && okP;
+            sign *= signP;
+        }
+        commTime_ += timer.wall();
+        if (allOk)
+        {
+            assembleInterface(C, SP, SV, CP, CV, system.epoch());
+            if (!interfaceSolver_.valid())
+            {
+                interfaceSolver_.reset(new blockLU(dictionary()));
+            }
+            bool solved = true;
+            label interfaceSign = 1;
+            if (interface_->nCells() > 0)
+            {
+                solved = interfaceSolver_->factorise(interface_());
+                interfaceSign = interfaceSolver_->determinantSign();
+            }
+            if (solved)
+            {
+                solveInterface(g);
+            }
+            result = labelPair(solved, solved ? sign*interfaceSign : 0);
+        }
+        else
+        {
+            result = labelPair(2, 0);
+        }
+        interfaceTime_ += timer.cpu();
+        for (label p = 1; p < nProcs; ++p)
+        {
+            OPstream os(Pstream::commsTypes::scheduled, p);
+            os << result << g[p];
+        }
+        if (result.first() == 1)
+        {
+            xG = g[0];
+        }
+    }
+    epoch_ = system.epoch();
+    commTime_ += timer.wall();
+
+    if (result.first() == 2)
+    {
+        return fallBack(system);
+    }
+    sign_ = result.second();
+    if (result.first() == 1)
+    {
+        // Kept for a solveAgain with the system's residuals
+        pending_ = true;
+        Rn_ = system.Rn();
+        Rm_ = system.Rm();
+    }
+    return result.first() == 1;
+}
+
+
+// ************************************************************************* //
