@@ -98,7 +98,10 @@ TEST_CASE
 
     multiplierStep step(2*n);
     beamLinearSolver* stiff =
-        step.secondTangent(J, stencil, D, Dp, solver());
+        step.secondTangent
+        (
+            J, stencil, D, Dp, scalarField(D.size(), 1), solver()
+        );
     REQUIRE(stiff);
     CHECK(stiff != &solver());
     scalarField dLambda, dg;
@@ -148,7 +151,8 @@ TEST_CASE
     }
 
     // The same penalties: the step is solved on J itself
-    CHECK(step.secondTangent(J, stencil, D, D, solver()) == &solver());
+    const scalarField all(D.size(), 1);
+    CHECK(step.secondTangent(J, stencil, D, D, all, solver()) == &solver());
 }
 
 

@@ -105,6 +105,11 @@ public:
         //- decomposition): the global cell numbering is the serial one
         void distribute(const polyMesh& mesh);
 
+        //- The values of a cell field of this rank (its cells in the
+        //- order of its mesh) for all cells in serial order, the others'
+        //- from their ranks; the field itself in a serial run
+        List<vector> allCells(const UList<vector>& field) const;
+
         //- Is beam bi on this rank? (always, in a serial run)
         bool local(const label bi) const
         {

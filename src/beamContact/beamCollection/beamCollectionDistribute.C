@@ -96,4 +96,22 @@ void Foam::beamCollection::distribute(const polyMesh& mesh)
 }
 
 
+Foam::List<Foam::vector> Foam::beamCollection::allCells
+(
+    const UList<vector>& field
+) const
+{
+    if (!Pstream::parRun())
+    {
+        return field;
+    }
+    // Each value comes from one rank: the sums are exact
+    List<vector> all(nCells_, Zero);
+    SubList<vector>(all, field.size(), offset_) = field;
+    Pstream::listCombineGather(all, plusEqOp<vector>());
+    Pstream::listCombineScatter(all);
+    return all;
+}
+
+
 // ************************************************************************* //

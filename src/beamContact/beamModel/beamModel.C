@@ -192,8 +192,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     // The state of every beam, also of the other ranks' beams (whose
     // curves the contact reads); the rotation vectors as read are the
     // references for continuity
-    const List<vector> W(allCells(W_.primitiveField()));
-    const List<vector> Theta(allCells(Theta_.primitiveField()));
+    const List<vector> W(beams_.allCells(W_.primitiveField()));
+    const List<vector> Theta(beams_.allCells(Theta_.primitiveField()));
     const List<vector> ThetaEnds(allEnds(Theta_));
     forAll(beams_, bi)
     {

@@ -132,14 +132,9 @@ class beamModel
             const dimensionSet& dims
         );
 
-        //- Parallel run: the beams of this rank, the point addressing of
-        //- its mesh, the features not available in parallel (an error)
+        //- Parallel run: the beams of this rank and the point addressing
+        //- of its mesh
         void startParallel();
-
-        //- The values of a cell field of all cells in serial order (this
-        //- rank's from the field, the others' from their ranks); the
-        //- field itself in a serial run
-        List<vector> allCells(const vectorField& field) const;
 
         //- The values of a field on the two end patches of every beam (2 bi
         //- + e), from the ranks of the beams

@@ -48,17 +48,6 @@ void Foam::beamModel::startParallel()
     }
     beams_.distribute(mesh_);
 
-    if (integrator_->dynamic())
-    {
-        FatalErrorInFunction
-            << "Entry 'default' of d2dt2Schemes in "
-            << mesh_.time().relativePath(mesh_.time().system()/"fvSchemes")
-            << " selects the time integrator " << integrator_->type()
-            << ": dynamic runs are not available in a parallel run (valid"
-            << " in parallel: steadyState, or no d2dt2Schemes). Run"
-            << " serially" << nl << exit(FatalError);
-    }
-
     pointAddressing_ = labelIOList
     (
         IOobject
@@ -72,24 +61,6 @@ void Foam::beamModel::startParallel()
             false
         )
     );
-}
-
-
-Foam::List<Foam::vector> Foam::beamModel::allCells
-(
-    const vectorField& field
-) const
-{
-    if (!Pstream::parRun())
-    {
-        return field;
-    }
-    // Each value comes from one rank: the sums are exact
-    List<vector> all(beams_.nCells(), Zero);
-    SubList<vector>(all, field.size(), beams_.offset()) = field;
-    Pstream::listCombineGather(all, plusEqOp<vector>());
-    Pstream::listCombineScatter(all);
-    return all;
 }
 
 

@@ -63,15 +63,18 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
     const multiplierStencil& stencil,
     const scalarField& D,
     const scalarField& Dp,
+    const scalarField& owned,
     beamLinearSolver& solver
 )
 {
-    // J' = J - (D' - D) B G: J itself if the penalties are the same
-    const scalarField raise(Dp - D);
+    // J' = J - (D' - D) B G: J itself if the penalties are the same (on
+    // every rank: the penalties are those of all contacts)
+    scalarField raise(Dp - D);
     if (max(mag(raise)) == 0)
     {
         return &solver;
     }
+    raise *= owned;
     if (!solver_.valid())
     {
         // A solver of the kind and options the user chose for the Newton

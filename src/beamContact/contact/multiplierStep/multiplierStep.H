@@ -122,13 +122,17 @@ public:
 
         //- The factorised tangent J' = J - (Dp - D) B G of the rows'
         //- penalties Dp (D those of the Newton tangent J = system, solver):
-        //- solver itself if they are the same; null if J' is singular
+        //- solver itself if they are the same; null if J' is singular.
+        //- In a parallel run system is this rank's part of J, and the
+        //- products B G of the rows it owns (owned: 1, else 0) are added
+        //- to it, so that the ranks' parts add up to J'
         beamLinearSolver* secondTangent
         (
             const beamSystem& system,
             const multiplierStencil& stencil,
             const scalarField& D,
             const scalarField& Dp,
+            const scalarField& owned,
             beamLinearSolver& solver
         );
 

@@ -242,16 +242,20 @@ void Foam::timeIntegrators::Newmark::start(const beamSystem& forces)
         return;
     }
 
-    // Velocities of the fields, the body angular velocity W = Lambda^T
-    // Omega; accelerations that balance the forces of the start state
+    // Velocities of the fields (of all cells: a parallel run holds the
+    // state of every beam on every rank), the body angular velocity W =
+    // Lambda^T Omega; accelerations that balance the forces of the start
+    // state (forces: summed over the ranks)
+    const List<vector> U(beams_.allCells(U_.primitiveField()));
+    const List<vector> Omega(beams_.allCells(Omega_.primitiveField()));
     for (const beam& b : beams_)
     {
         for (label i = 0; i < b.nCells(); ++i)
         {
             const label c = b.start() + i;
             const tensor& Lambda = b.Lambda()[i];
-            v_[c] = U_[c];
-            W_[c] = Lambda.T() & Omega_[c];
+            v_[c] = U[c];
+            W_[c] = Lambda.T() & Omega[c];
 
             const vector JW = cmptMultiply(inertia_[c], W_[c]);
             vDot_[c] = forces.Rn()[c]/mass_[c] - damping_[c]*v_[c];

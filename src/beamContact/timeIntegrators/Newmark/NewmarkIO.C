@@ -98,15 +98,17 @@ void Foam::timeIntegrators::Newmark::readState(const fvMesh& mesh)
 
 void Foam::timeIntegrators::Newmark::updateFields()
 {
+    // (the cells of this rank's beams: from its offset in a parallel run)
     vectorField& U = U_.primitiveFieldRef();
     vectorField& Omega = Omega_.primitiveFieldRef();
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
-        for (label i = 0; i < b.nCells(); ++i)
+        const beam& b = beams_[bi];
+        for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
         {
             const label c = b.start() + i;
-            U[c] = v_[c];
-            Omega[c] = b.Lambda()[i] & W_[c];
+            U[c - beams_.offset()] = v_[c];
+            Omega[c - beams_.offset()] = b.Lambda()[i] & W_[c];
         }
     }
     forAll(U_.boundaryField(), patchi)
@@ -144,6 +146,56 @@ void Foam::timeIntegrators::Newmark::writeStep
     const scalar contact
 )
 {
+    // Each rank's cells and beams: the momenta p, h per cell (n of them),
+    // then the kinetic energy per cell and the strain energy per beam as
+    // the x components of n + nBeams more (zero where another rank's),
+    // summed on the master, which adds them up in the serial order
+    const label n = beams_.nCells();
+    List<vector> parts(3*n + beams_.size(), Zero);
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        if (!beams_.local(bi))
+        {
+            continue;
+        }
+        parts[3*n + bi].x() = b.strainEnergy();
+        for (label i = 0; i < b.nCells(); ++i)
+        {
+            const label c = b.start() + i;
+            const vector JW = cmptMultiply(inertia_[c], W_[c]);
+            const vector pc = mass_[c]*v_[c];
+            parts[c] = pc;
+            parts[n + c] =
+                ((b.r0()[i] + b.w()[i]) ^ pc) + (b.Lambda()[i] & JW);
+            parts[2*n + c].x() = 0.5*(pc & v_[c]) + 0.5*(W_[c] & JW);
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(parts, plusEqOp<vector>());
+    }
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    scalar kinetic = 0;
+    scalar strain = 0;
+    vector p(Zero);
+    vector h(Zero);
+    forAll(beams_, bi)
+    {
+        const beam& b = beams_[bi];
+        strain += parts[3*n + bi].x();
+        for (label c = b.start(); c < b.start() + b.nCells(); ++c)
+        {
+            kinetic += parts[2*n + c].x();
+            p += parts[c];
+            h += parts[n + c];
+        }
+    }
+
     if (!energyFile_.valid())
     {
         energyFile_ = postProcessingFile
@@ -156,25 +208,6 @@ void Foam::timeIntegrators::Newmark::writeStep
             "# time kinetic strain contact px py pz hx hy hz"
         );
     }
-
-    scalar kinetic = 0;
-    scalar strain = 0;
-    vector p(Zero);
-    vector h(Zero);
-    for (const beam& b : beams_)
-    {
-        strain += b.strainEnergy();
-        for (label i = 0; i < b.nCells(); ++i)
-        {
-            const label c = b.start() + i;
-            const vector JW = cmptMultiply(inertia_[c], W_[c]);
-            const vector pc = mass_[c]*v_[c];
-            kinetic += 0.5*(pc & v_[c]) + 0.5*(W_[c] & JW);
-            p += pc;
-            h += ((b.r0()[i] + b.w()[i]) ^ pc) + (b.Lambda()[i] & JW);
-        }
-    }
-
     OFstream& os = energyFile_();
     os.precision(16);
     os  << runTime.value() << ' ' << kinetic << ' ' << strain << ' '

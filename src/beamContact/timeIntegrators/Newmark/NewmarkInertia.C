@@ -30,13 +30,17 @@ void Foam::timeIntegrators::Newmark::addTo
         return;
     }
     const scalar dt = t - t0_;
+    // (a parallel run: the residuals of all cells, added on every rank to
+    // the residuals summed over the ranks, and the blocks of this rank's
+    // cells, summed by the linear solver)
     if (s_ < 1)
     {
-        for (const beam& b : beams_)
+        forAll(beams_, bi)
         {
+            const beam& b = beams_[bi];
             for (label i = 0; i < b.nCells(); ++i)
             {
-                addMidpoint(system, b, i, dt, jac);
+                addMidpoint(system, b, i, dt, jac && beams_.local(bi));
             }
         }
         return;
@@ -44,8 +48,9 @@ void Foam::timeIntegrators::Newmark::addTo
     const scalar c1 = (1 - alphaM_)/((1 - alphaF_)*beta_*dt*dt);
     const scalar c2 = gamma_/(beta_*dt);
 
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
+        const beam& b = beams_[bi];
         for (label i = 0; i < b.nCells(); ++i)
         {
             const label c = b.start() + i;
@@ -63,7 +68,7 @@ void Foam::timeIntegrators::Newmark::addTo
                 Lambda & (vector(cmptMultiply(J, WDot)) + (W ^ JW) + cm*JW);
             system.addResidual(c, -m*(vDot + cm*v), -mI);
 
-            if (jac)
+            if (jac && beams_.local(bi))
             {
                 // dg = c1 J + c2 (spin(W) J - spin(J W) + c J), spin(W) J
                 // as the columns of spin(W) scaled by J; the block's chain

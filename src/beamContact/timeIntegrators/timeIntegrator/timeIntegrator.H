@@ -151,7 +151,10 @@ public:
         virtual void start(const beamSystem& forces) = 0;
 
         //- Add the inertia and damping of the state at time t to the
-        //- system (with jac, their blocks)
+        //- system (with jac, their blocks). In a parallel run after the
+        //- residuals of the forces are summed over the ranks: the
+        //- residuals of all cells on every rank, the blocks of this
+        //- rank's cells
         virtual void addTo
         (
             beamSystem& system,

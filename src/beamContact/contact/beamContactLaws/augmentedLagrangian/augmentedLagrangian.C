@@ -54,19 +54,7 @@ Foam::beamContactLaws::augmentedLagrangian::augmentedLagrangian
       ? dictionaryChecks::getPositiveLabel(dict, "maxUpdates")
       : 50
     )
-{
-    // The nested update factorises a second tangent built from the
-    // system: not done on the distributed system
-    if (Pstream::parRun() && !insideNewton_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Entry 'update' in dictionary " << dict.name() << " is nested"
-            << " (the default): the nested multiplier update is not"
-            << " available in a parallel run. Use 'update insideNewton;' or"
-            << " run serially (valid in parallel: insideNewton)" << nl
-            << exit(FatalIOError);
-    }
-}
+{}
 
 
 // ************************************************************************* //
