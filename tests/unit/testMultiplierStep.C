@@ -91,17 +91,14 @@ TEST_CASE
 
     // J = K - p B G, factorised
     beamSystem J(K);
-    stencil.addProducts(D, J);
+    stencil.addProducts(D, labelRange(0, 2*n), J);
     autoPtr<beamLinearSolver> solver(newSolver("blockLU"));
     List<vector> dw, dpsi;
     REQUIRE(solver->solve(J, dw, dpsi));
 
     multiplierStep step(2*n);
     beamLinearSolver* stiff =
-        step.secondTangent
-        (
-            J, stencil, D, Dp, scalarField(D.size(), 1), solver()
-        );
+        step.secondTangent(J, stencil, D, Dp, solver());
     REQUIRE(stiff);
     CHECK(stiff != &solver());
     scalarField dLambda, dg;
@@ -151,8 +148,7 @@ TEST_CASE
     }
 
     // The same penalties: the step is solved on J itself
-    const scalarField all(D.size(), 1);
-    CHECK(step.secondTangent(J, stencil, D, D, all, solver()) == &solver());
+    CHECK(step.secondTangent(J, stencil, D, D, solver()) == &solver());
 }
 
 

@@ -111,6 +111,7 @@ void Foam::multiplierStencil::gapChanges
 void Foam::multiplierStencil::addProducts
 (
     const scalarUList& c,
+    const labelRange& rows,
     beamSystem& system
 ) const
 {
@@ -122,6 +123,10 @@ void Foam::multiplierStencil::addProducts
         }
         for (label e = force_[j]; e < force_[j + 1]; ++e)
         {
+            if (!rows.found(forceCell_[e]))
+            {
+                continue;
+            }
             const vector cFn(c[j]*Fn_[e]);
             const vector cMn(c[j]*Mn_[e]);
             for (label f = gap_[j]; f < gap_[j + 1]; ++f)

@@ -32,6 +32,7 @@ SourceFiles
 #include "scalarField.H"
 #include "DynamicList.H"
 #include "beamSystem.H"
+#include "labelRange.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -96,9 +97,15 @@ public:
         ) const;
 
         //- Subtract c_j B_j G_j (the forces of unit multipliers times the
-        //- gap gradients) of each contact j from the blocks of a system:
+        //- gap gradients) of each contact j from the blocks of a system
+        //- in the rows of the given cells (a parallel run: this rank's):
         //- the tangent's penalty stiffness raised by c_j
-        void addProducts(const scalarUList& c, beamSystem& system) const;
+        void addProducts
+        (
+            const scalarUList& c,
+            const labelRange& rows,
+            beamSystem& system
+        ) const;
 
         //- Linearised gap changes for the corrections (dw, dpsi)
         void gapChanges

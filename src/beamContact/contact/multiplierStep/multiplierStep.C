@@ -18,11 +18,22 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::multiplierStep::multiplierStep(const label nCells)
+Foam::multiplierStep::multiplierStep
+(
+    const label nCells,
+    const labelRange& rows
+)
 :
     nCells_(nCells),
+    rows_(rows),
     system_(),
     solver_()
+{}
+
+
+Foam::multiplierStep::multiplierStep(const label nCells)
+:
+    multiplierStep(nCells, labelRange(0, nCells))
 {}
 
 
@@ -63,18 +74,15 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
     const multiplierStencil& stencil,
     const scalarField& D,
     const scalarField& Dp,
-    const scalarField& owned,
     beamLinearSolver& solver
 )
 {
-    // J' = J - (D' - D) B G: J itself if the penalties are the same (on
-    // every rank: the penalties are those of all contacts)
-    scalarField raise(Dp - D);
+    // J' = J - (D' - D) B G: J itself if the penalties are the same
+    const scalarField raise(Dp - D);
     if (max(mag(raise)) == 0)
     {
         return &solver;
     }
-    raise *= owned;
     if (!solver_.valid())
     {
         // A solver of the kind and options the user chose for the Newton
@@ -86,7 +94,7 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
     {
         system_() = system;
     }
-    stencil.addProducts(raise, system_());
+    stencil.addProducts(raise, rows_, system_());
     return solver_->factorise(system_()) ? solver_.get() : nullptr;
 }
 

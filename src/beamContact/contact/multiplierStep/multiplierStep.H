@@ -82,6 +82,9 @@ private:
         //- Number of cells of the system
         label nCells_;
 
+        //- The cells whose rows this rank assembles (all in a serial run)
+        labelRange rows_;
+
         //- The second tangent J' and its solver
         autoPtr<beamSystem> system_;
         autoPtr<beamLinearSolver> solver_;
@@ -91,7 +94,12 @@ public:
 
     // Constructors
 
-        //- Construct for the number of cells
+        //- Construct for the number of cells, of which this rank assembles
+        //- the rows of the cells rows (a parallel run: the ranks' parts of
+        //- the second tangent add up to it)
+        multiplierStep(const label nCells, const labelRange& rows);
+
+        //- Construct for the number of cells, all rows assembled here
         explicit multiplierStep(const label nCells);
 
 
@@ -122,17 +130,13 @@ public:
 
         //- The factorised tangent J' = J - (Dp - D) B G of the rows'
         //- penalties Dp (D those of the Newton tangent J = system, solver):
-        //- solver itself if they are the same; null if J' is singular.
-        //- In a parallel run system is this rank's part of J, and the
-        //- products B G of the rows it owns (owned: 1, else 0) are added
-        //- to it, so that the ranks' parts add up to J'
+        //- solver itself if they are the same; null if J' is singular
         beamLinearSolver* secondTangent
         (
             const beamSystem& system,
             const multiplierStencil& stencil,
             const scalarField& D,
             const scalarField& Dp,
-            const scalarField& owned,
             beamLinearSolver& solver
         );
 

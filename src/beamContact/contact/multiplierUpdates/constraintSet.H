@@ -95,11 +95,6 @@ public:
         //- tenth of it): the smaller radius of the contact
         virtual scalar radius(const label i) const = 0;
 
-        //- Does this rank add the blocks of constraint i to its system?
-        //- (a parallel run: the rank that owns the pair; always in a
-        //- serial run)
-        virtual bool owned(const label i) const = 0;
-
         //- The multiplier stencils of the constraints due, in their order
         virtual void stencils
         (

@@ -14,13 +14,17 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::multiplierUpdates::multiplierUpdates(const label nCells)
+Foam::multiplierUpdates::multiplierUpdates
+(
+    const label nCells,
+    const labelRange& rows
+)
 :
     updates_(0),
     stepUpdates_(0),
     switchingTrusted_(true),
     dynamic_(false),
-    step_(nCells)
+    step_(nCells, rows)
 {}
 
 

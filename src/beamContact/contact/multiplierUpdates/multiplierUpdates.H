@@ -152,8 +152,9 @@ public:
 
     // Constructors
 
-        //- Construct for a system of nCells cells
-        explicit multiplierUpdates(const label nCells);
+        //- Construct for a system of nCells cells, of which this rank
+        //- assembles the rows of the cells rows (all in a serial run)
+        multiplierUpdates(const label nCells, const labelRange& rows);
 
 
     // Member Functions

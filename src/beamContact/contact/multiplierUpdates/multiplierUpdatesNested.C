@@ -102,13 +102,12 @@ bool Foam::multiplierUpdates::solveStep
     // (D: p_n of the active contacts) and of the second tangent J' (D':
     // p' of the kept, 0 of those switched off)
     const label n = due.size();
-    scalarField D(n, scalar(0)), Dp(n), pStiff(n), owned(n);
+    scalarField D(n, scalar(0)), Dp(n), pStiff(n);
     scalar tolerance = GREAT;
     forAll(due, j)
     {
         const label i = due[j];
         const beamContactLaw& L = set.law(i);
-        owned[j] = set.owned(i) ? 1 : 0;
         if (set.active(i))
         {
             D[j] = L.penalty();
@@ -135,7 +134,7 @@ bool Foam::multiplierUpdates::solveStep
             gSolve[j] = kind[j] == releasedSpring ? g[j] : g[j] - target[j];
         }
         beamLinearSolver* stiff =
-            step_.secondTangent(system, stencil, D, Dp, owned, solver);
+            step_.secondTangent(system, stencil, D, Dp, solver);
         if
         (
             !stiff

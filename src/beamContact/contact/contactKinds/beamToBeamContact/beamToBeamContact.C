@@ -43,7 +43,10 @@ Foam::beamToBeamContact::beamToBeamContact
     fraction_(1),
     timer_(),
     searchTime_(0),
-    enforcement_(beams.nCells()),
+    enforcement_
+    (
+        beams.nCells(), labelRange(beams.offset(), beams.nLocalCells())
+    ),
     trackedLine_(beams.nCells()),
     self_(beams, settings_),
     context_{beams_, settings_, curves_, self_, trackedLine_},

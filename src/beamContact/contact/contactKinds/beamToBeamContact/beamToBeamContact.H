@@ -237,9 +237,6 @@ class beamToBeamContact
 
         scalar radius(const label i) const;
 
-        //- (The rank of beam A: addTo)
-        bool owned(const label i) const;
-
         scalar gap0(const label i) const;
 
         scalar evaluationFraction() const;

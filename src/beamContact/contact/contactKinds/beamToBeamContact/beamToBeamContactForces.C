@@ -84,11 +84,15 @@ void Foam::beamToBeamContact::addPair
     nodeMaps(i, map);
     for (label n = 0; n < nRows; ++n)
     {
-        beam::addNodeLoad
-        (
-            system, map[n], k.Fnode[n], k.Cnode[n], map, k.dNode[n],
-            k.nNodes, jac
-        );
+        // (the rows of this rank's beam: nodes of beam A, then of B)
+        if (beams_.local(n < k.a.size ? pairs_[i].beamA : pairs_[i].beamB))
+        {
+            beam::addNodeLoad
+            (
+                system, map[n], k.Fnode[n], k.Cnode[n], map, k.dNode[n],
+                k.nNodes, jac
+            );
+        }
     }
 }
 
@@ -193,14 +197,19 @@ void Foam::beamToBeamContact::evaluate(const scalar)
 
 void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
-    // A parallel run: each pair is added by the rank of its beam A (its
-    // blocks also into the rows of beam B, wherever that is); the others
-    // evaluate its forces, which the output reads, and add nothing
+    // A parallel run: the rows of a pair are added by the ranks of their
+    // beams (a pair across two ranks by both, each its own rows: a row is
+    // summed as in a serial run, in the order of the pairs); the other
+    // ranks evaluate its forces, which the output reads, and add nothing
     forAll(pairs_, i)
     {
         if (pairs_[i].active && pairs_[i].valid)
         {
-            if (beams_.local(pairs_[i].beamA))
+            if
+            (
+                beams_.local(pairs_[i].beamA)
+             || beams_.local(pairs_[i].beamB)
+            )
             {
                 addPair(i, system, jac);
             }

@@ -67,12 +67,6 @@ inline Foam::scalar Foam::beamToBeamContact::radius(const label i) const
 }
 
 
-inline bool Foam::beamToBeamContact::owned(const label i) const
-{
-    return beams_.local(pairs_[i].beamA);
-}
-
-
 inline Foam::scalar Foam::beamToBeamContact::gap0(const label i) const
 {
     return pairs_[i].gap0;

@@ -45,7 +45,10 @@ Foam::surfaceContact::surfaceContact
     stored_(),
     time_(runTime.value()),
     shift_(),
-    enforcement_(beams.nCells()),
+    enforcement_
+    (
+        beams.nCells(), labelRange(beams.offset(), beams.nLocalCells())
+    ),
     forcesFile_(),
     timer_(),
     searchTime_(0),

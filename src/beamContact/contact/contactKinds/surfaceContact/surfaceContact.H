@@ -273,9 +273,6 @@ private:
 
         scalar radius(const label i) const;
 
-        //- (The rank of the pair's beam: addTo)
-        bool owned(const label i) const;
-
         //- (The force of a unit multiplier L_C n on the cell, the gap
         //- gradient n with respect to the cell's translation)
         void stencils(const labelUList& due, multiplierStencil& S) const;

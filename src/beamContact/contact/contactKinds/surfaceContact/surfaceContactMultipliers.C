@@ -84,12 +84,6 @@ Foam::scalar Foam::surfaceContact::radius(const label i) const
 }
 
 
-bool Foam::surfaceContact::owned(const label i) const
-{
-    return beams_.local(pairs_[i].beam);
-}
-
-
 void Foam::surfaceContact::stencils
 (
     const labelUList& due,
