@@ -3,7 +3,8 @@
 beamContactFoam -parallel) against the serial run of the same case:
 
 - net5x5 (point contact: beams 1-5 on rank 0, 6-10 on rank 1, so every
-  contact pair has its beams on different ranks and rank 1 owns no pair),
+  contact pair has its beams on different ranks; a rank with no contact:
+  parallelFeatures.py),
   twistTwoBeams8pi to t = 0.5 (line contact, one beam per rank), the
   seven-wire strand on 2 and 3 ranks (line contact, 7 beams), two cables
   on the seabed (surface contact, one per rank) and two hairpins
@@ -31,11 +32,13 @@ beamContactFoam -parallel) against the serial run of the same case:
   the same stop, the same residuals within 1e-10.
 - Bad input: a decomposition that splits a beam, a missing processor
   directory, more ranks than processor directories, beamDecompose with
-  method scotch or more ranks than beams, the nested augmented
-  Lagrangian update and a dynamic run in parallel: each exits non-zero
-  with a message naming the cause.
+  method scotch or more ranks than beams: each exits non-zero with a
+  message naming the cause.
+- Dynamics, friction, the nested augmented Lagrangian update and a
+  contact that changes owner: tests/regression/parallelFeatures.py.
 """
 
+import functools
 import os
 import re
 import shutil
@@ -43,186 +46,26 @@ import subprocess
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 import beamcase as bc
+import parallelcase as pc
 
 check = bc.Check("parallel")
-TOL = 1e-10
+TOL = pc.TOL
 
 
-def debug_switch(case):
-    """17-digit residual norms in the log (newtonSolver debug switch)."""
-    path = os.path.join(case, "system", "controlDict")
-    with open(path) as f:
-        text = f.read()
-    with open(path, "w") as f:
-        f.write(text + "\nDebugSwitches { newtonSolver 1; }\n")
-
-
-def block_end(text, i):
-    """Index after the brace block that starts at text[i] == '{'."""
-    depth = 0
-    for j in range(i, len(text)):
-        if text[j] == "{":
-            depth += 1
-        elif text[j] == "}":
-            depth -= 1
-            if depth == 0:
-                return j + 1
-    raise ValueError("unbalanced braces")
-
-
-def duplicate_beam(case, name, new, key, shift):
-    """Add beam 'new' to the case: a copy of beam 'name' with the point
-    entry 'key' of its centreline shifted by shift, and copies of its end
-    patches' conditions in 0/W and 0/Theta."""
-    path = os.path.join(case, "constant", "beamProperties")
-    with open(path) as f:
-        text = f.read()
-    m = re.search(r"\n(\s*)%s\s*\n\s*\{" % re.escape(name), text)
-    start = m.start() + 1
-    end = block_end(text, m.end() - 1)
-    block = text[start:end]
-    k = re.search(r"(%s\s*)\(([^)]*)\)" % key, block)
-    x = [float(v) + s for v, s in zip(k.group(2).split(), shift)]
-    copy = (block[:k.start()] + k.group(1) + "(%r %r %r)" % tuple(x)
-            + block[k.end():])
-    copy = copy.replace(name, new, 1)
-    text = text[:end] + "\n" + copy + text[end:]
-    with open(path, "w") as f:
-        f.write(text)
-    for field in ("W", "Theta"):
-        path = os.path.join(case, "0", field)
-        with open(path) as f:
-            text = f.read()
-        for e in ("_start", "_end"):
-            m = re.search(r"\n(\s*)%s\s*\{" % re.escape(name + e), text)
-            end = block_end(text, m.end() - 1)
-            block = text[m.start():end].replace(name + e, new + e, 1)
-            text = text[:end] + block + text[end:]
-        with open(path, "w") as f:
-            f.write(text)
-
-
-def state(case, time):
-    """w and Lambda per beam of <case>/<time>/uniform/beamState."""
-    path = os.path.join(case, time, "uniform", "beamState")
-    with open(path) as f:
-        text = f.read()
-    out = {}
-    for m in re.finditer(r"\n(\w+)\s*\{\s*w\s+(\d+)\s*\(", text):
-        rest = text[m.end():]
-        w = [tuple(float(x) for x in v.groups())
-             for v in re.finditer(bc.VEC, rest)][:int(m.group(2))]
-        lam = re.search(r"Lambda\s+(\d+)\s*\(", rest)
-        t = re.findall(r"\(([^()]*)\)", rest[lam.end():])[:int(lam.group(1))]
-        out[m.group(1)] = (w, [tuple(float(x) for x in v.split()) for v in t])
-    return out
-
-
-def state_difference(a, b):
-    """Largest difference of w (in units of the largest |w|, at least 1)
-    and of Lambda components between two beamStates; beams missing in
-    either count as infinite."""
-    if set(a) != set(b):
-        return float("inf")
-    dw = dl = 0.0
-    scale = max([1.0] + [abs(c) for w, _ in a.values() for v in w
-                         for c in v])
-    for name in a:
-        for u, v in zip(a[name][0], b[name][0]):
-            dw = max(dw, max(abs(p - q) for p, q in zip(u, v))/scale)
-        for u, v in zip(a[name][1], b[name][1]):
-            dl = max(dl, max(abs(p - q) for p, q in zip(u, v)))
-    return max(dw, dl)
-
-
-def compare(label, serial, par, ranks, time):
-    """The checks of one case: steps, iterations, residuals, contacts,
-    final state."""
-    s = bc.newton_steps(os.path.join(serial, "log.beamContactFoam"))
-    p = bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
-    iters = [len(x) for x in s] == [len(x) for x in p]
-    worst = 0.0
-    for a, b in zip(s, p):
-        for x, y in zip(a, b):
-            worst = max(worst, abs(x[0] - y[0])/a[0][0])
-    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0,
-          "%s, %d ranks: %d/%d steps, same iterations per step %s (%d in"
-          " all), residuals within %.1e of the step's first (<= %g)"
-          % (label, ranks, len(p), len(s), iters, sum(len(x) for x in s),
-             worst, TOL))
-    cs = os.path.join(serial, "postProcessing", "0", "contacts.dat")
-    if os.path.exists(cs):
-        rs, rp = bc.contacts(serial), bc.contacts(par)
-        keys = lambda rows: [(r["time"], r["type"], r["beamA"], r["cellA"],
-                              r["beamB"], r["cellB"]) for r in rows]
-        same = keys(rs) == keys(rp)
-        worst = 0.0
-        for h in rs[0] if rs else []:
-            if isinstance(rs[0][h], float):
-                scale = max(abs(r[h]) for r in rs) or 1.0
-                worst = max([worst] + [abs(a[h] - b[h])/scale
-                                       for a, b in zip(rs, rp)])
-        check(same and worst <= TOL,
-              "%s, %d ranks: contacts.dat the same %d rows (active"
-              " contacts, beams, cells) %s, numbers within %.1e (<= %g)"
-              % (label, ranks, len(rs), same, worst, TOL))
-    d = state_difference(state(serial, time), state(par + "/processor0",
-                                                      time))
-    check(d <= TOL, "%s, %d ranks: beamState at t = %s within %.1e of the"
-          " serial one (<= %g)" % (label, ranks, time, d, TOL))
-
-
-def case_pair(tutorial, name, entries=(), edit=None):
-    """Serial and parallel copies of a tutorial, with the same changes."""
-    out = []
-    for suffix in ("serial", "parallel"):
-        c = bc.prepare(tutorial, "parallel_%s_%s" % (name, suffix), entries)
-        if edit:
-            edit(c)
-        debug_switch(c)
-        out.append(c)
-    return out
-
-
-def run_case(label, tutorial, name, ranks, time, entries=(), edit=None):
-    serial, par = case_pair(tutorial, name, entries, edit)
-    bc.run(serial)
-    results = []
-    for n in ranks:
-        bc.run_parallel(par, n)
-        compare(label, serial, par, n, time)
-        results.append(par)
-    return serial, par
-
-
-def rows_of_rank(case, beams):
-    """Rows of contacts.dat whose pair is owned by (beam A on) the given
-    beams, and whose beam B is not among them."""
-    rows = bc.contacts(case)
-    own = [r for r in rows if r["beamA"] in beams]
-    across = [r for r in own if r["beamB"] not in beams]
-    return rows, own, across
-
-
-def fails(cmd, case, log, words):
-    """Run cmd; True if it exits non-zero and its output has all words."""
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       universal_newlines=True)
-    with open(os.path.join(case, log), "w") as f:
-        f.write(p.stdout)
-    text = " ".join(p.stdout.split())
-    return p.returncode != 0 and all(w in text for w in words), p.returncode
+compare = functools.partial(pc.compare, check)
+run_case = functools.partial(pc.run_case, check)
+case_pair, duplicate_beam, debug_switch = (pc.case_pair, pc.duplicate_beam,
+                                           pc.debug_switch)
+state, state_difference, fails = pc.state, pc.state_difference, pc.fails
+rows_of_rank = pc.rows_of_rank
 
 
 # Point contact: the net (beams 1-5 on rank 0, 6-10 on rank 1)
 serial, par = run_case("net5x5", "pointContact/net5x5", "net5x5", [2], "1")
 rows, own0, across = rows_of_rank(par, ["beam%d" % i for i in range(1, 6)])
-own1 = [r for r in rows if r["beamA"] in ["beam%d" % i
-                                          for i in range(6, 11)]]
-check(len(rows) > 0 and len(across) == len(rows) and not own1,
+check(len(rows) > 0 and len(across) == len(rows),
       "net5x5: %d contact rows, %d of pairs with their beams on different"
-      " ranks, %d owned by rank 1 (a rank with no contact)"
-      % (len(rows), len(across), len(own1)))
+      " ranks (each rank adds its beam's rows)" % (len(rows), len(across)))
 
 # The distributed solver: MUMPS's LU of the matrix distributed over the
 # ranks (linearSolver petsc) against the serial blockLU run
@@ -268,19 +111,7 @@ check(rc == 0 and os.path.isdir(os.path.join(par, "VTK")),
       "net5x5: foamToVTK on the reconstructed case, exit %d" % rc)
 
 # Restart of the decomposed run from t = 0.5
-restart = os.path.join(bc.RUN, "parallel_net5x5_restart")
-shutil.rmtree(restart, ignore_errors=True)
-shutil.copytree(par, restart, ignore=shutil.ignore_patterns(
-    "postProcessing", "VTK"))
-for d in os.listdir(restart):
-    if d.startswith("processor"):
-        for t in bc.times(os.path.join(restart, d)):
-            if float(t) > 0.5:
-                shutil.rmtree(os.path.join(restart, d, t))
-    elif d != "0" and d in bc.times(restart):
-        shutil.rmtree(os.path.join(restart, d))
-bc.set_entry(os.path.join(restart, "system", "controlDict"), "startFrom",
-             "latestTime")
+restart = pc.restart_case(par, "parallel_net5x5_restart", "0.5")
 bc.run_parallel(restart, 2, log="log.restart", mesh=False)
 d = state_difference(state(par + "/processor1", "1"),
                      state(restart + "/processor1", "1"))
@@ -310,8 +141,17 @@ def two_hairpins(case):
                  "(beam beam2)")
 
 
-run_case("hairpin x 2", "selfContact/hairpin", "hairpin", [2], "1.8",
-         [("system/controlDict", "endTime", "1.8")], two_hairpins)
+serial, par = run_case("hairpin x 2", "selfContact/hairpin", "hairpin", [2],
+                       "1.8", [("system/controlDict", "endTime", "1.8")],
+                       two_hairpins)
+rows = bc.contacts(par)
+selfRows = {b: sum(1 for r in rows if r["beamA"] == r["beamB"] == b)
+            for b in ("beam", "beam2")}
+check(rows and all(selfRows.values())
+      and sum(selfRows.values()) == len(rows),
+      "hairpin x 2: every one of the %d contact rows a self-contact (beam on"
+      " rank 0: %d, beam2 on rank 1: %d), each owned by its beam's rank"
+      % (len(rows), selfRows["beam"], selfRows["beam2"]))
 
 # The critical-point check (estimates of the eigenvalues by solveAgain,
 # the determinant's sign): two round clamped beams (buckling.py's) shortened
@@ -429,36 +269,5 @@ ok, rc = fails(["beamDecompose", "-case", bad], bad, "log.np11",
                 "at most the number of beams (10)"])
 check(ok, "beamDecompose for 11 ranks and 10 beams: exit %d, 'at most the"
       " number of beams (10)'" % rc)
-
-alm = bc.prepare("lineContact/twistTwoBeams8pi", "parallel_alm")
-path = os.path.join(alm, "constant", "beamProperties")
-with open(path) as f:
-    text = f.read()
-text = re.sub(r"law\s+quadraticPenalty;\s*penalty\s+([^;]*);[^\n]*\n"
-              r"\s*regularisation[^;]*;",
-              r"law augmentedLagrangian; penalty \1; gapTolerance 1e-6;",
-              text, count=1)
-with open(path, "w") as f:
-    f.write(text)
-bc.write_decompose_dict(alm, 2)
-bc.run(alm, ("beamMesh", "beamDecompose"))
-subprocess.call(["decomposePar", "-force", "-case", alm],
-                stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-ok, rc = fails(bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", alm],
-               alm, "log.alm", ["Entry 'update'", "nested",
-                                "not available in a parallel run",
-                                "insideNewton"])
-check(ok, "augmentedLagrangian with the nested update in parallel: exit %d,"
-      " names 'update' and the valid insideNewton" % rc)
-
-dyn = bc.prepare("dynamics/beamImpact", "parallel_dynamic")
-bc.write_decompose_dict(dyn, 2)
-bc.run(dyn, ("beamMesh", "beamDecompose"))
-subprocess.call(["decomposePar", "-force", "-case", dyn],
-                stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-ok, rc = fails(bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case", dyn],
-               dyn, "log.dynamic", ["d2dt2Schemes", "dynamic runs are not"
-                                    " available in a parallel run"])
-check(ok, "a dynamic run in parallel: exit %d, names d2dt2Schemes" % rc)
 
 check.done()

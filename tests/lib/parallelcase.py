@@ -1,0 +1,277 @@
+"""What the parallel tests share (tests/regression/parallel.py,
+parallelFeatures.py): cases run serially and on N ranks with the same
+changes, and their comparison: steps, Newton iterations, every residual
+(17 digits: the newtonSolver debug switch) within TOL of the step's first,
+the contacts.dat rows, the beamState of a time; for dynamic runs also the
+energy.dat rows and the fields U, Omega, W of the processors (in rank
+order: the serial cell order). Standard library only."""
+
+import os
+import re
+import shutil
+import subprocess
+import beamcase as bc
+
+TOL = 1e-10
+
+# The number columns of contacts.dat and energy.dat compared, in groups
+# whose largest value is the scale of each (a vector's components: one
+# that is round-off next to the others is not measured against itself)
+CONTACT_COLUMNS = ["xiA", "xiB", "gap", "force", "fx", "fy", "fz", "ftx",
+                   "fty", "ftz"]
+CONTACT_GROUPS = [[0], [1], [2], [3, 4, 5, 6], [7, 8, 9]]
+ENERGY_GROUPS = [[0, 1, 2], [3, 4, 5], [6, 7, 8]]
+
+
+def column_difference(a, b, groups):
+    """Largest difference of the rows a, b (lists of numbers), each
+    relative to the largest magnitude in its group of columns over a (1
+    if that is 0)."""
+    worst = 0.0
+    for g in groups:
+        scale = max([abs(r[k]) for r in a for k in g] + [0.0]) or 1.0
+        worst = max([worst] + [abs(x[k] - y[k])/scale
+                               for x, y in zip(a, b) for k in g])
+    return worst
+
+
+def debug_switch(case):
+    """17-digit residual norms in the log (newtonSolver debug switch)."""
+    path = os.path.join(case, "system", "controlDict")
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(text + "\nDebugSwitches { newtonSolver 1; }\n")
+
+
+def block_end(text, i):
+    """Index after the brace block that starts at text[i] == '{'."""
+    depth = 0
+    for j in range(i, len(text)):
+        if text[j] == "{":
+            depth += 1
+        elif text[j] == "}":
+            depth -= 1
+            if depth == 0:
+                return j + 1
+    raise ValueError("unbalanced braces")
+
+
+def duplicate_beam(case, name, new, key, shift):
+    """Add beam 'new' to the case: a copy of beam 'name' with the point
+    entry 'key' of its centreline shifted by shift, and copies of its end
+    patches' conditions in 0/W and 0/Theta."""
+    path = os.path.join(case, "constant", "beamProperties")
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"\n(\s*)%s\s*\n\s*\{" % re.escape(name), text)
+    start = m.start() + 1
+    end = block_end(text, m.end() - 1)
+    block = text[start:end]
+    k = re.search(r"(%s\s*)\(([^)]*)\)" % key, block)
+    x = [float(v) + s for v, s in zip(k.group(2).split(), shift)]
+    copy = (block[:k.start()] + k.group(1) + "(%r %r %r)" % tuple(x)
+            + block[k.end():])
+    copy = copy.replace(name, new, 1)
+    text = text[:end] + "\n" + copy + text[end:]
+    with open(path, "w") as f:
+        f.write(text)
+    for field in ("W", "Theta"):
+        path = os.path.join(case, "0", field)
+        with open(path) as f:
+            text = f.read()
+        for e in ("_start", "_end"):
+            m = re.search(r"\n(\s*)%s\s*\{" % re.escape(name + e), text)
+            end = block_end(text, m.end() - 1)
+            block = text[m.start():end].replace(name + e, new + e, 1)
+            text = text[:end] + block + text[end:]
+        with open(path, "w") as f:
+            f.write(text)
+
+
+def state(case, time):
+    """w and Lambda per beam of <case>/<time>/uniform/beamState."""
+    path = os.path.join(case, time, "uniform", "beamState")
+    with open(path) as f:
+        text = f.read()
+    out = {}
+    for m in re.finditer(r"\n(\w+)\s*\{\s*w\s+(\d+)\s*\(", text):
+        rest = text[m.end():]
+        w = [tuple(float(x) for x in v.groups())
+             for v in re.finditer(bc.VEC, rest)][:int(m.group(2))]
+        lam = re.search(r"Lambda\s+(\d+)\s*\(", rest)
+        t = re.findall(r"\(([^()]*)\)", rest[lam.end():])[:int(lam.group(1))]
+        out[m.group(1)] = (w, [tuple(float(x) for x in v.split()) for v in t])
+    return out
+
+
+def state_difference(a, b):
+    """Largest difference of w (in units of the largest |w|, at least 1)
+    and of Lambda components between two beamStates; beams missing in
+    either count as infinite."""
+    if set(a) != set(b):
+        return float("inf")
+    dw = dl = 0.0
+    scale = max([1.0] + [abs(c) for w, _ in a.values() for v in w
+                         for c in v])
+    for name in a:
+        for u, v in zip(a[name][0], b[name][0]):
+            dw = max(dw, max(abs(p - q) for p, q in zip(u, v))/scale)
+        for u, v in zip(a[name][1], b[name][1]):
+            dl = max(dl, max(abs(p - q) for p, q in zip(u, v)))
+    return max(dw, dl)
+
+
+def compare(check, label, serial, par, ranks, time):
+    """The checks of one case: steps, iterations, residuals, contacts,
+    final state."""
+    s = bc.newton_steps(os.path.join(serial, "log.beamContactFoam"))
+    p = bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
+    iters = [len(x) for x in s] == [len(x) for x in p]
+    worst = 0.0
+    for a, b in zip(s, p):
+        for x, y in zip(a, b):
+            worst = max(worst, abs(x[0] - y[0])/a[0][0])
+    check(len(s) == len(p) and iters and worst <= TOL and len(s) > 0,
+          "%s, %d ranks: %d/%d steps, same iterations per step %s (%d in"
+          " all), residuals within %.1e of the step's first (<= %g)"
+          % (label, ranks, len(p), len(s), iters, sum(len(x) for x in s),
+             worst, TOL))
+    cs = os.path.join(serial, "postProcessing", "0", "contacts.dat")
+    if os.path.exists(cs):
+        rs, rp = bc.contacts(serial), bc.contacts(par)
+        keys = lambda rows: [(r["time"], r["type"], r["beamA"], r["cellA"],
+                              r["beamB"], r["cellB"]) for r in rows]
+        same = keys(rs) == keys(rp)
+        worst = column_difference([[r[h] for h in CONTACT_COLUMNS]
+                                   for r in rs],
+                                  [[r[h] for h in CONTACT_COLUMNS]
+                                   for r in rp], CONTACT_GROUPS)
+        check(same and worst <= TOL,
+              "%s, %d ranks: contacts.dat the same %d rows (active"
+              " contacts, beams, cells) %s, numbers within %.1e (<= %g)"
+              % (label, ranks, len(rs), same, worst, TOL))
+    d = state_difference(state(serial, time), state(par + "/processor0",
+                                                      time))
+    check(d <= TOL, "%s, %d ranks: beamState at t = %s within %.1e of the"
+          " serial one (<= %g)" % (label, ranks, time, d, TOL))
+
+
+def case_pair(tutorial, name, entries=(), edit=None):
+    """Serial and parallel copies of a tutorial, with the same changes."""
+    out = []
+    for suffix in ("serial", "parallel"):
+        c = bc.prepare(tutorial, "parallel_%s_%s" % (name, suffix), entries)
+        if edit:
+            edit(c)
+        debug_switch(c)
+        out.append(c)
+    return out
+
+
+def run_case(check, label, tutorial, name, ranks, time, entries=(),
+             edit=None):
+    """Serial and parallel runs of a tutorial (on each number of ranks),
+    compared; the two cases."""
+    serial, par = case_pair(tutorial, name, entries, edit)
+    bc.run(serial)
+    for n in ranks:
+        bc.run_parallel(par, n)
+        compare(check, label, serial, par, n, time)
+    return serial, par
+
+
+def rows_of_rank(case, beams):
+    """Rows of contacts.dat whose pair is owned by (beam A on) the given
+    beams, and whose beam B is not among them."""
+    rows = bc.contacts(case)
+    own = [r for r in rows if r["beamA"] in beams]
+    across = [r for r in own if r["beamB"] not in beams]
+    return rows, own, across
+
+
+def fails(cmd, case, log, words):
+    """Run cmd; True if it exits non-zero and its output has all words."""
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    with open(os.path.join(case, log), "w") as f:
+        f.write(p.stdout)
+    text = " ".join(p.stdout.split())
+    return p.returncode != 0 and all(w in text for w in words), p.returncode
+
+
+def processor_field(case, time, field):
+    """Cell values of a field of all processors of a decomposed case in
+    rank order (the serial cell order: whole beams, contiguous)."""
+    out, rank = [], 0
+    while os.path.isdir(os.path.join(case, "processor%d" % rank)):
+        proc = os.path.join(case, "processor%d" % rank)
+        values = bc.read_field(os.path.join(proc, time, field))
+        values = values["internalField"]
+        with open(os.path.join(proc, "constant", "polyMesh", "owner")) as f:
+            n = int(re.search(r"nCells:\s*(\d+)", f.read()).group(1))
+        out += values*n if len(values) == 1 else values
+        rank += 1
+    return out
+
+
+def field_difference(a, b):
+    """Largest difference of two lists of vectors relative to the largest
+    component of a (at least 1e-300); infinite if their sizes differ."""
+    if len(a) != len(b) or not a:
+        return float("inf")
+    scale = max(abs(c) for v in a for c in v) or 1e-300
+    return max(abs(p - q) for u, v in zip(a, b)
+               for p, q in zip(u, v))/scale
+
+
+def energy_difference(a, b, start="0"):
+    """Rows of postProcessing/<start>/energy.dat of two cases: (the same
+    number of rows with the same times, the largest difference of the
+    energies, p and h relative to the largest of each, the rows)."""
+    _, ra = bc.per_step(a, "energy.dat", start)
+    _, rb = bc.per_step(b, "energy.dat", start)
+    same = len(ra) == len(rb) and all(x[0] == y[0] for x, y in zip(ra, rb))
+    values = lambda rows: [[float(x) for x in r[1:]] for r in rows]
+    return (same, column_difference(values(ra), values(rb), ENERGY_GROUPS),
+            len(ra))
+
+
+def compare_dynamic(check, label, serial, par, ranks, time):
+    """compare(), and of a dynamic run the energy.dat rows and the fields
+    W, U and Omega of the last time (each within TOL of its largest
+    value)."""
+    compare(check, label, serial, par, ranks, time)
+    same, worst, n = energy_difference(serial, par)
+    check(same and worst <= TOL and n > 0,
+          "%s, %d ranks: energy.dat the same %d rows (times) %s, kinetic,"
+          " strain, contact energy and momenta within %.1e of the largest"
+          " energy, p, h (<= %g)" % (label, ranks, n, same, worst, TOL))
+    diffs = {}
+    for field in ("W", "U", "Omega"):
+        a = bc.read_field(os.path.join(serial, time, field))["internalField"]
+        diffs[field] = field_difference(a, processor_field(par, time, field))
+    check(max(diffs.values()) <= TOL,
+          "%s, %d ranks: the fields at t = %s of the processors = serial: W"
+          " %.1e, U %.1e, Omega %.1e (<= %g)"
+          % (label, ranks, time, diffs["W"], diffs["U"], diffs["Omega"],
+             TOL))
+
+
+def restart_case(par, name, t0):
+    """A copy of the decomposed case par without the times after t0 and
+    without postProcessing, set to start from its latest time."""
+    restart = os.path.join(bc.RUN, name)
+    shutil.rmtree(restart, ignore_errors=True)
+    shutil.copytree(par, restart, ignore=shutil.ignore_patterns(
+        "postProcessing", "VTK"))
+    for d in os.listdir(restart):
+        if d.startswith("processor"):
+            for t in bc.times(os.path.join(restart, d)):
+                if float(t) > float(t0):
+                    shutil.rmtree(os.path.join(restart, d, t))
+        elif d != "0" and d in bc.times(restart):
+            shutil.rmtree(os.path.join(restart, d))
+    bc.set_entry(os.path.join(restart, "system", "controlDict"), "startFrom",
+                 "latestTime")
+    return restart
