@@ -102,12 +102,8 @@ void Foam::beamModel::assemble
         k.addTo(system, jac);
     }
     integrator_->fromEvaluationState(beams_, system, jac, t);
-
-    // (a parallel run: the inertia is added to the summed residuals of
-    // the forces, as in a serial run: its terms are large against their
-    // sum, whose round-off would otherwise depend on the ranks)
-    system.sumResiduals();
     integrator_->addTo(system, t, jac);
+    system.sumResiduals();
 }
 
 

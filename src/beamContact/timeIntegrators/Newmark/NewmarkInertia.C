@@ -30,17 +30,16 @@ void Foam::timeIntegrators::Newmark::addTo
         return;
     }
     const scalar dt = t - t0_;
-    // (a parallel run: the residuals of all cells, added on every rank to
-    // the residuals summed over the ranks, and the blocks of this rank's
-    // cells, summed by the linear solver)
+    // (a parallel run: the cells of this rank's beams, whose rows it
+    // assembles; the residuals are summed over the ranks after it)
     if (s_ < 1)
     {
         forAll(beams_, bi)
         {
             const beam& b = beams_[bi];
-            for (label i = 0; i < b.nCells(); ++i)
+            for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
             {
-                addMidpoint(system, b, i, dt, jac && beams_.local(bi));
+                addMidpoint(system, b, i, dt, jac);
             }
         }
         return;
@@ -51,7 +50,7 @@ void Foam::timeIntegrators::Newmark::addTo
     forAll(beams_, bi)
     {
         const beam& b = beams_[bi];
-        for (label i = 0; i < b.nCells(); ++i)
+        for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
         {
             const label c = b.start() + i;
             const vector Theta(increment(b, i));
@@ -68,7 +67,7 @@ void Foam::timeIntegrators::Newmark::addTo
                 Lambda & (vector(cmptMultiply(J, WDot)) + (W ^ JW) + cm*JW);
             system.addResidual(c, -m*(vDot + cm*v), -mI);
 
-            if (jac && beams_.local(bi))
+            if (jac)
             {
                 // dg = c1 J + c2 (spin(W) J - spin(J W) + c J), spin(W) J
                 // as the columns of spin(W) scaled by J; the block's chain

@@ -151,10 +151,8 @@ public:
         virtual void start(const beamSystem& forces) = 0;
 
         //- Add the inertia and damping of the state at time t to the
-        //- system (with jac, their blocks). In a parallel run after the
-        //- residuals of the forces are summed over the ranks: the
-        //- residuals of all cells on every rank, the blocks of this
-        //- rank's cells
+        //- system (with jac, their blocks); in a parallel run of this
+        //- rank's cells, whose rows it assembles
         virtual void addTo
         (
             beamSystem& system,
