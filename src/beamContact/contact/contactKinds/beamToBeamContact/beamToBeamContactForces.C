@@ -195,25 +195,30 @@ void Foam::beamToBeamContact::evaluate(const scalar)
 }
 
 
+bool Foam::beamToBeamContact::owned(const contactPair& p) const
+{
+    // A rank of either beam: each adds the rows of its own beam's cells
+    // (addPair)
+    return beams_.local(p.beamA) || beams_.local(p.beamB);
+}
+
+
 void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
-    // A parallel run: the rows of a pair are added by the ranks of their
+    // A parallel run: the rows of a pair are added by the ranks of its
     // beams (a pair across two ranks by both, each its own rows: a row is
-    // summed as in a serial run, in the order of the pairs); the other
-    // ranks evaluate its forces, which the output reads, and add nothing
+    // summed as in a serial run, in the order of the pairs); the others
+    // evaluate its forces only in evaluations of residuals (converged
+    // states: the output and the stored state read them) and add nothing
     forAll(pairs_, i)
     {
         if (pairs_[i].active && pairs_[i].valid)
         {
-            if
-            (
-                beams_.local(pairs_[i].beamA)
-             || beams_.local(pairs_[i].beamB)
-            )
+            if (owned(pairs_[i]))
             {
                 addPair(i, system, jac);
             }
-            else
+            else if (!jac)
             {
                 pairForces(i, false);
             }
