@@ -82,6 +82,9 @@ private:
         //- Number of cells of the system
         label nCells_;
 
+        //- The cells whose rows this rank assembles (all in a serial run)
+        labelRange rows_;
+
         //- The second tangent J' and its solver
         autoPtr<beamSystem> system_;
         autoPtr<beamLinearSolver> solver_;
@@ -91,7 +94,12 @@ public:
 
     // Constructors
 
-        //- Construct for the number of cells
+        //- Construct for the number of cells, of which this rank assembles
+        //- the rows of the cells rows (a parallel run: the ranks' parts of
+        //- the second tangent add up to it)
+        multiplierStep(const label nCells, const labelRange& rows);
+
+        //- Construct for the number of cells, all rows assembled here
         explicit multiplierStep(const label nCells);
 
 

@@ -30,11 +30,14 @@ void Foam::timeIntegrators::Newmark::addTo
         return;
     }
     const scalar dt = t - t0_;
+    // (a parallel run: the cells of this rank's beams, whose rows it
+    // assembles; the residuals are summed over the ranks after it)
     if (s_ < 1)
     {
-        for (const beam& b : beams_)
+        forAll(beams_, bi)
         {
-            for (label i = 0; i < b.nCells(); ++i)
+            const beam& b = beams_[bi];
+            for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
             {
                 addMidpoint(system, b, i, dt, jac);
             }
@@ -44,9 +47,10 @@ void Foam::timeIntegrators::Newmark::addTo
     const scalar c1 = (1 - alphaM_)/((1 - alphaF_)*beta_*dt*dt);
     const scalar c2 = gamma_/(beta_*dt);
 
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
-        for (label i = 0; i < b.nCells(); ++i)
+        const beam& b = beams_[bi];
+        for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
         {
             const label c = b.start() + i;
             const vector Theta(increment(b, i));

@@ -151,7 +151,8 @@ public:
         virtual void start(const beamSystem& forces) = 0;
 
         //- Add the inertia and damping of the state at time t to the
-        //- system (with jac, their blocks)
+        //- system (with jac, their blocks); in a parallel run of this
+        //- rank's cells, whose rows it assembles
         virtual void addTo
         (
             beamSystem& system,

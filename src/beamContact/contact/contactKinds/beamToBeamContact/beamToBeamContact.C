@@ -44,7 +44,10 @@ Foam::beamToBeamContact::beamToBeamContact
     stateRead_(false),
     timer_(),
     searchTime_(0),
-    enforcement_(beams.nCells()),
+    enforcement_
+    (
+        beams.nCells(), labelRange(beams.offset(), beams.nLocalCells())
+    ),
     trackedLine_(beams.nCells()),
     self_(beams, settings_),
     context_{beams_, settings_, curves_, self_, trackedLine_},

@@ -178,8 +178,8 @@ class beamToBeamContact
         //- Evaluate pair i (closest points from its last ones)
         void evaluatePair(const label i);
 
-        //- Does this rank add the pair to the system (a parallel run: one
-        //- rank per pair, the same for a pair of beams all the run)?
+        //- Does this rank add rows of the pair to the system (a parallel
+        //- run: the ranks of its two beams, each its own beam's rows)?
         bool owned(const contactPair& p) const;
 
         //- Add the node forces of pair i to the system

@@ -84,11 +84,15 @@ void Foam::beamToBeamContact::addPair
     nodeMaps(i, map);
     for (label n = 0; n < nRows; ++n)
     {
-        beam::addNodeLoad
-        (
-            system, map[n], k.Fnode[n], k.Cnode[n], map, k.dNode[n],
-            k.nNodes, jac
-        );
+        // (the rows of this rank's beam: nodes of beam A, then of B)
+        if (beams_.local(n < k.a.size ? pairs_[i].beamA : pairs_[i].beamB))
+        {
+            beam::addNodeLoad
+            (
+                system, map[n], k.Fnode[n], k.Cnode[n], map, k.dNode[n],
+                k.nNodes, jac
+            );
+        }
     }
 }
 
@@ -193,15 +197,17 @@ void Foam::beamToBeamContact::evaluate(const scalar)
 
 bool Foam::beamToBeamContact::owned(const contactPair& p) const
 {
-    // The rank of beam A
-    return beams_.local(p.beamA);
+    // A rank of either beam: each adds the rows of its own beam's cells
+    // (addPair)
+    return beams_.local(p.beamA) || beams_.local(p.beamB);
 }
 
 
 void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
-    // A parallel run: each pair is added by the rank that owns it (its
-    // blocks into the rows of both beams, wherever they are); the others
+    // A parallel run: the rows of a pair are added by the ranks of its
+    // beams (a pair across two ranks by both, each its own rows: a row is
+    // summed as in a serial run, in the order of the pairs); the others
     // evaluate its forces only in evaluations of residuals (converged
     // states: the output and the stored state read them) and add nothing
     forAll(pairs_, i)
