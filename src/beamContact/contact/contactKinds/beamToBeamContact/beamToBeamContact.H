@@ -152,28 +152,16 @@ class beamToBeamContact
     // Private Member Functions
 
         //- The kind of a pair
-        const beamPairKind& kind(const contactPair& p) const
-        {
-            return kinds_[p.kind];
-        }
+        inline const beamPairKind& kind(const contactPair& p) const;
 
         //- The law of a pair
-        const beamContactLaw& law(const contactPair& p) const
-        {
-            return kind(p).law();
-        }
+        inline const beamContactLaw& law(const contactPair& p) const;
 
         //- Is a pair a line-type contact?
-        bool line(const contactPair& p) const
-        {
-            return kind(p).line();
-        }
+        inline bool line(const contactPair& p) const;
 
         //- Nodes of pair i whose forces are applied (two-half-pass: slave)
-        label nForcedNodes(const label i) const
-        {
-            return kind(pairs_[i]).nForcedNodes(pairs_[i].kernel);
-        }
+        inline label nForcedNodes(const label i) const;
 
         //- Evaluate pair i (closest points from its last ones)
         void evaluatePair(const label i);
@@ -346,22 +334,13 @@ public:
 
         scalar energy() const;
 
-        void addReactions(List<vector>& Fn, List<vector>& Fm) const
-        {
-            multiplierUpdates::addReactions(*this, Fn, Fm);
-        }
+        inline void addReactions(List<vector>& Fn, List<vector>& Fm) const;
 
         //- (The pairs close to their gaps of the last converged step
         //- where those penetrated)
-        void setDynamic()
-        {
-            enforcement_.setDynamic();
-        }
+        inline void setDynamic();
 
-        void setEvaluationFraction(const scalar s)
-        {
-            fraction_ = s;
-        }
+        inline void setEvaluationFraction(const scalar s);
 
         void addCellValues(vectorField& force, scalarField& gap) const;
 

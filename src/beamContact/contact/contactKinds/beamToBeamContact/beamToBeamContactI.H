@@ -92,4 +92,59 @@ inline Foam::scalar Foam::beamToBeamContact::smallerRadius
 }
 
 
+inline const Foam::beamPairKind& Foam::beamToBeamContact::kind
+(
+    const contactPair& p
+) const
+{
+    return kinds_[p.kind];
+}
+
+
+inline const Foam::beamContactLaw& Foam::beamToBeamContact::law
+(
+    const contactPair& p
+) const
+{
+    return kind(p).law();
+}
+
+
+inline bool Foam::beamToBeamContact::line(const contactPair& p) const
+{
+    return kind(p).line();
+}
+
+
+inline Foam::label Foam::beamToBeamContact::nForcedNodes
+(
+    const label i
+) const
+{
+    return kind(pairs_[i]).nForcedNodes(pairs_[i].kernel);
+}
+
+
+inline void Foam::beamToBeamContact::addReactions
+(
+    List<vector>& Fn,
+    List<vector>& Fm
+) const
+{
+    multiplierUpdates::addReactions(*this, Fn, Fm);
+}
+
+
+inline void Foam::beamToBeamContact::setDynamic()
+{
+    enforcement_.setDynamic();
+}
+
+
+inline void Foam::beamToBeamContact::setEvaluationFraction(const scalar s)
+{
+    fraction_ = s;
+}
+
+
 // ************************************************************************* //
