@@ -206,4 +206,36 @@ check(abs(acc/ref - 1) < 0.01,
       "%+.2e (limit 1 %%)" % (math.tan(a), MU, acc, len(samples), ref,
                               acc/ref - 1))
 
+# A cable laid onto a seabed with friction (tutorials/surfaceContact/
+# cableOnSeabed with coulomb mu = 0.3, eps_T = 2e5 N/m^2): at the start its
+# contacts touch without normal force (a cone of radius zero), which is no
+# sign of a path without equilibrium (before, the start stopped with "200
+# of the 200 contacts with friction slide on the Coulomb cone"). The run
+# reaches its end, and every row of contacts.dat is inside or on the cone,
+# |f_T| <= mu f_N (1e-9 of the largest normal force), with rows that
+# stick and rows that slide.
+case = bc.prepare("surfaceContact/cableOnSeabed", "surfaceFriction_seabed")
+bp = os.path.join(case, "constant", "beamProperties")
+with open(bp) as f:
+    text = f.read()
+old = "            penalty     2e5;"
+assert text.count(old) == 1, old
+text = text.replace(old, old + "\n            friction { law coulomb; mu 0.3;"
+                    " penalty 2e5; }")
+with open(bp, "w") as f:
+    f.write(text)
+bc.run(case)
+rows = bc.contacts(case)
+fmax = max(r["force"] for r in rows)
+excess = max(math.sqrt(r["ftx"]**2 + r["fty"]**2 + r["ftz"]**2)
+             - 0.3*r["force"] for r in rows)
+slide = sum(1 for r in rows if r["slip"] == 1)
+check(bc.times(case)[-1] == "1" and excess <= 1e-9*fmax
+      and 0 < slide < len(rows),
+      "cable laid onto a seabed with friction (mu = 0.3): runs to t = %s; "
+      "%d contact rows, %d sliding, %d sticking; largest |f_T| - mu f_N "
+      "%.1e N (limit 1e-9 of the largest normal force %.1f N)"
+      % (bc.times(case)[-1], len(rows), slide, len(rows) - slide, excess,
+         fmax))
+
 check.done()

@@ -85,6 +85,9 @@ bool Foam::surfaceContact::friction() const
 
 Foam::string Foam::surfaceContact::diagnosis() const
 {
+    // Only a compressed contact on the cone is evidence: one without
+    // normal force (a beam laid onto the surface, not yet pressed) has a
+    // cone of radius zero and no tangential force
     label nFriction = 0, nSlip = 0;
     const pair* first = nullptr;
     for (const pair& p : pairs_)
@@ -92,7 +95,8 @@ Foam::string Foam::surfaceContact::diagnosis() const
         if (p.active && p.valid && surfaces_[p.surface].friction())
         {
             ++nFriction;
-            if (p.slip)
+            const beamContactLaw& L = surfaces_[p.surface].law();
+            if (p.slip && L.force(p.gap, p.lambda) > 0)
             {
                 first = first ? first : &p;
                 ++nSlip;
