@@ -37,6 +37,12 @@ Omega of the processors (1e-10).
   active pair (lower, upper), whose rows ranks 0 and 1 add, hands over to
   (lower2, upper), on rank 1 alone: both in contacts.dat, one after the
   other, and the run = serial.
+- Friction on a surface: two cables laid onto the seabed of
+  tutorials/surfaceContact/cableOnSeabed with coulomb friction (mu = 0.3,
+  eps_T 2e5 N/m^2), one per rank, to t = 0.5: the run = serial, contact
+  rows of both cables, some sliding and some sticking; the decomposed run
+  restarted at t = 0.3 = the straight parallel run at 0.5 (beamState,
+  uniform/contactState of the processors within 1e-8).
 Each rank adds the rows of its own cells of every pair, in the order of
 the pairs, so each row is summed as in the serial run: every difference
 above is 0. (With a pair added by one rank into the other's rows, as
@@ -290,5 +296,45 @@ check(ranks and t0 and t1 and min(t0) < min(t1) and max(t0) < max(t1)
       " to %s, with lower2 (rank 1 alone) from t = %s to %s (both %d steps)"
       % (ranks, min(t0) if t0 else "-", max(t0) if t0 else "-",
          min(t1) if t1 else "-", max(t1) if t1 else "-", len(both)))
+
+
+# Friction on a surface: two cables laid onto a seabed with Coulomb
+# friction (mu = 0.3), one per rank, to t = 0.5 (sliding and sticking
+# rows), and a restart of the decomposed run at t = 0.3
+def seabed_friction(case):
+    path = os.path.join(case, "constant", "beamProperties")
+    with open(path) as f:
+        text = f.read()
+    old = "            penalty     2e5;"
+    assert text.count(old) == 1, old
+    with open(path, "w") as f:
+        f.write(text.replace(old, old + "\n            friction { law coulomb;"
+                             " mu 0.3; penalty 2e5; }"))
+    pc.duplicate_beam(case, "cable", "cable2", "start", (0, 5, 0))
+
+
+serial, par = pc.run_case(check, "two cables on a seabed with friction",
+                          "surfaceContact/cableOnSeabed", "seabedFriction",
+                          [2], "0.5", [("system/controlDict", "endTime",
+                                        "0.5")], seabed_friction)
+rows = bc.contacts(par)
+slide = sum(1 for r in rows if r["slip"] == 1)
+cables = set(r["beamA"] for r in rows)
+restart = pc.restart_case(par, "parallel_seabedFriction_restart", "0.3")
+bc.run_parallel(restart, 2, log="log.restart", mesh=False)
+d = pc.state_difference(pc.state(par + "/processor0", "0.5"),
+                        pc.state(restart + "/processor0", "0.5"))
+worst = 0.0
+for proc in ("processor0", "processor1"):
+    a = numbers(os.path.join(par, proc, "0.5", "uniform", "contactState"))
+    b = numbers(os.path.join(restart, proc, "0.5", "uniform",
+                             "contactState"))
+    worst = max(worst, entries_difference(a, b))
+check(0 < slide < len(rows) and cables == {"cable", "cable2"}
+      and max(worst, d) <= 1e-8,
+      "two cables on a seabed with friction, 2 ranks: %d contact rows of"
+      " both cables, %d sliding; restart at t = 0.3 = straight run at"
+      " t = 0.5: beamState %.1e, contactState of the processors %.1e"
+      " (<= 1e-8)" % (len(rows), slide, d, worst))
 
 check.done()
