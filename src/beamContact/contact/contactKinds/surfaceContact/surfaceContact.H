@@ -67,6 +67,7 @@ Usage
     and the tracked pairs in <time>/uniform/surfaceContactState.
 
 SourceFiles
+    surfaceContactI.H
     surfaceContact.C
     surfaceContactFriction.C
     surfaceContactMultipliers.C
@@ -305,10 +306,7 @@ public:
         //- A beam that touches a surface
         bool holds(const label bi) const;
 
-        bool everyIteration() const
-        {
-            return everyIteration_;
-        }
+        inline bool everyIteration() const;
 
         void evaluate(const scalar t);
 
@@ -336,29 +334,17 @@ public:
 
         label nActive() const;
 
-        scalar searchTime() const
-        {
-            return searchTime_;
-        }
+        inline scalar searchTime() const;
 
         scalar energy() const;
 
-        void addReactions(List<vector>& Fn, List<vector>& Fm) const
-        {
-            multiplierUpdates::addReactions(*this, Fn, Fm);
-        }
+        inline void addReactions(List<vector>& Fn, List<vector>& Fm) const;
 
         void addCellValues(vectorField& force, scalarField& gap) const;
 
-        bool lineContact() const
-        {
-            return true;
-        }
+        inline bool lineContact() const;
 
-        void addLineValues(vectorField& force, scalarField& gap) const
-        {
-            addCellValues(force, gap);
-        }
+        inline void addLineValues(vectorField& force, scalarField& gap) const;
 
         void writeRows(const Time& runTime, contactTable& table) const;
 
@@ -400,6 +386,10 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "surfaceContactI.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
