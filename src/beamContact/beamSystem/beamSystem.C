@@ -66,6 +66,7 @@ Foam::beamSystem::beamSystem(const label nCells)
     used_(),
     sent_(),
     received_(),
+    centres_(),
     patternVersion_(++versions_),
     epoch_(++versions_)
 {}

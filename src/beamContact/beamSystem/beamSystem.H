@@ -35,6 +35,7 @@ SourceFiles
 #define beamSystem_H
 
 #include "tensor.H"
+#include "point.H"
 #include "FixedList.H"
 #include "DynamicList.H"
 #include "labelPair.H"
@@ -87,6 +88,10 @@ private:
         List<scalar> sent_;
         List<scalar> received_;
 
+        //- Centres of the cells (empty: not set): the geometry by which a
+        //- distributed solver partitions the cells
+        List<point> centres_;
+
         //- Pattern version: a new one from versions_ at every change
         label patternVersion_;
 
@@ -127,6 +132,18 @@ public:
         label nCells() const
         {
             return nCells_;
+        }
+
+        //- Set the centres of all cells (the same on every rank)
+        void setCentres(const UList<point>& centres)
+        {
+            centres_ = centres;
+        }
+
+        //- Centres of the cells (empty if not set)
+        const List<point>& centres() const
+        {
+            return centres_;
         }
 
         //- Add to the residual of a cell

@@ -181,7 +181,8 @@ void Foam::newtonSolver::start
     const bool eigenvalues
 )
 {
-    // A distributed linear solver owns the rows of this rank's cells
+    // A distributed linear solver owns the rows of this rank's cells and
+    // partitions its solve by where the cells are (the replicated state)
     if (Pstream::parRun())
     {
         linearSolver_->setOwnedCells
@@ -189,6 +190,16 @@ void Foam::newtonSolver::start
             model.beams().offset(),
             model.beams().nLocalCells()
         );
+        List<point> centres(system_.nCells());
+        label c = 0;
+        for (const beam& b : model.beams())
+        {
+            forAll(b.w(), i)
+            {
+                centres[c++] = b.r0()[i] + b.w()[i];
+            }
+        }
+        system_.setCentres(centres);
     }
     iterations_ = 0;
     startSign_ = 0;

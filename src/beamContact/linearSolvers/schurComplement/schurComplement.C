@@ -57,7 +57,8 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
 )
 :
     beamLinearSolver(),
-    offsets_(),
+    part_(),
+    partitionEpoch_(-1),
     local_(),
     epoch_(-1),
     interior_(dictionary()),
@@ -82,12 +83,12 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
         Pout<< type() << ": interior factorisation and substitutions "
             << interiorTime_ << " s CPU, interface system " << interfaceTime_
             << " s CPU, communication " << commTime_ << " s wall, "
-            << nInterface() << " interface cells of "
+            << nInterface() << " separator cells of "
             << (local_.valid() ? local_->nCells() : 0) << ", "
             << interior_.analyses() << " analyses";
         if (interface_.valid())
         {
-            Pout<< "; interface system " << interface_->nCells()
+            Pout<< "; separator system " << interface_->nCells()
                 << " cells, " << interface_->blocks().size() << " blocks, "
                 << interfaceSolver_->analyses() << " analyses";
         }
@@ -104,12 +105,17 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     fellBack_ = false;
     pending_ = false;
     sign_ = 0;
-    setOffsets(system.nCells());
+    if (system.epoch() != partitionEpoch_ || part_.size() != system.nCells())
+    {
+        partition(system);
+        partitionEpoch_ = system.epoch();
+        commTime_ += timer.wall();
+    }
     exchange(system);
     commTime_ += timer.wall();
 
     // The interior of this rank, and the system's own right-hand side
-    // reduced to the interface (the solve that follows, most of the time)
+    // reduced to the separator (the solve that follows, most of the time)
     if (system.epoch() != epoch_)
     {
         local_->compact();
@@ -118,11 +124,10 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     const bool ok = interior_.factorise(local_());
     const label n = local_->nCells();
     const label nPivots = interior_.nPivots();
-    const label start = offsets_[Pstream::myProcNo()];
     labelList cells(n - nPivots);
     forAll(cells, k)
     {
-        cells[k] = start + interior_.order()[nPivots + k];
+        cells[k] = localCells_[interior_.order()[nPivots + k]];
     }
     DynamicList<labelPair> schurPositions;
     DynamicList<scalar> schurValues;
@@ -136,18 +141,17 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
     interiorTime_ += timer.cpu();
 
-    // To the master: the interior's success and sign, the interface cells,
-    // the Schur complement, the cross-rank blocks, the reduced right-hand
-    // side. Back: (0 failed, 1 factorised, 2 fall back; the sign) and the
-    // interface solution of the rank's cells
+    // To the master: the interior's success and sign, the separator cells,
+    // the Schur complement, the reduced right-hand side. Back: (0 failed,
+    // 1 factorised, 2 fall back; the sign) and the separator solution of
+    // the rank's cells
     labelPair result(0, 0);
     if (!Pstream::master())
     {
         {
             OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
             os  << ok << interior_.determinantSign() << cells
-                << schurPositions << schurValues << crossPositions_
-                << crossValues_ << xG;
+                << schurPositions << schurValues << xG;
         }
         IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
         scalarList solution;
@@ -163,29 +167,25 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         bool allOk = ok;
         label sign = interior_.determinantSign();
         List<labelList> C(nProcs);
-        List<List<labelPair>> SP(nProcs), CP(nProcs);
+        List<List<labelPair>> SP(nProcs);
         List<scalarList> SV(nProcs), g(nProcs);
-        List<List<tensor>> CV(nProcs);
         C[0] = cells;
         SP[0] = schurPositions;
         SV[0] = schurValues;
-        CP[0] = crossPositions_;
-        CV[0] = crossValues_;
         g[0] = xG;
         for (label p = 1; p < nProcs; ++p)
         {
             IPstream is(Pstream::commsTypes::scheduled, p);
             bool okP;
             label signP;
-            is  >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> CP[p] >> CV[p]
-                >> g[p];
+            is >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> g[p];
             allOk = allOk && okP;
             sign *= signP;
         }
         commTime_ += timer.wall();
         if (allOk)
         {
-            assembleInterface(C, SP, SV, CP, CV, system.epoch());
+            assembleInterface(C, SP, SV, system.epoch());
             if (!interfaceSolver_.valid())
             {
                 interfaceSolver_.reset(new blockLU(dictionary()));
@@ -199,7 +199,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             }
             if (solved)
             {
-                solveInterface(g);
+                solveInterface(g, system.Rn(), system.Rm());
             }
             result = labelPair(solved, solved ? sign*interfaceSign : 0);
         }

@@ -12,38 +12,48 @@ Class
     Foam::beamLinearSolvers::schurComplement
 
 Description
-    Distributed direct solver of a parallel run by substructuring: each
-    rank factorises the cells it owns, the master solves the system of the
-    interface cells only.
+    Distributed direct solver of a parallel run by substructuring: the
+    cells are split into one interior per rank and a separator between
+    them; each rank eliminates its interior, the master solves the system
+    of the separator only.
 
-    - The blocks of a rank's rows are sent to it (one exchange per
-      factorisation; blocks of the same position from two ranks are added).
-    - Interface cells: those with a block coupling them to a cell of
-      another rank (in their row or their column). The others, interior,
-      couple only to cells of their own rank.
-    - Each rank eliminates its interior cells (blockLU's partial
-      factorisation: AMD order of the interior, interface cells last), which
-      leaves its Schur complement S_p = A_GG - A_GI A_II^-1 A_IG. The master
-      receives every S_p and the blocks between interface cells of
-      different ranks, and factorises the interface system with blockLU.
+    - The partition of the solve (at the first factorisation of every load
+      step): recursive coordinate bisection of the cell centres
+      (beamSystem::centres(), the replicated state), each cut placed in
+      the middle fifth of its cells where it crosses the fewest blocks of
+      the system's pattern (gathered on the master), along the axis where
+      that is fewest; the cells of the crossing blocks' greedy vertex
+      cover are the separator. It is not the ranks' beams: on a net all of
+      whose contacts join a rank's beams to the other's, a cut between two
+      beams of one direction crosses only the beams of the other, one cell
+      each.
+    - A block whose row is an interior cell goes to that cell's rank, else
+      a block whose column is one to that rank; a block between separator
+      cells stays where it was assembled (one exchange per factorisation).
+      A block joining the interiors of two ranks (a contact that appeared
+      in the step) makes both its cells separator cells, on every rank.
+    - Each rank's system: its interior cells and the separator cells its
+      blocks reach. It eliminates the interior (blockLU's partial
+      factorisation: AMD order of the interior, separator cells last),
+      which leaves its part of the Schur complement
+      S_p = A_GG,p - A_GI A_II^-1 A_IG. The master sums the parts into the
+      separator system and factorises it with blockLU.
     - A solve: forward substitution on each rank's interior, the reduced
-      right-hand sides to the master, its interface solution back to the
-      ranks, back substitution of the interior, and the corrections of all
-      cells to every rank (one MPI_Allgatherv: the state is replicated).
-      The factorisation sends the reduced right-hand side of the system's
-      own residuals along with the Schur complement, and gets the interface
-      solution back with the result: a solve() takes four message rounds
-      (the exchange's two, the master's, the allgather).
+      right-hand sides to the master (which adds the separator's own),
+      the separator solution back to the ranks, back substitution of the
+      interiors, and the corrections of all cells to every rank (one
+      MPI_Allgatherv: the state is replicated). The factorisation sends the
+      reduced right-hand side of the system's own residuals along with the
+      Schur complement, and gets the separator solution back with the
+      result: a solve() takes four message rounds (the exchange's two,
+      the master's, the allgather), and a partition two more.
     - The sign of the determinant: the product of the interior pivot
-      blocks' signs of all ranks and of the interface system's.
+      blocks' signs of all ranks and of the separator system's.
     - A singular interior pivot block on any rank: the system (and any
       later one with a singular pivot block) is solved by the gathered
       blockLU instead, with a warning the first time.
 
-    With few cross-rank contacts the interface is small and the
-    factorisation is shared by the ranks; when every cell is an interface
-    cell it is the gathered solve with extra messages. In a serial run
-    every cell is interior: it is blockLU.
+    In a serial run every cell is interior: it is blockLU.
 
 Usage
     In the newton dictionary of system/fvSolution (no coefficients):
@@ -56,11 +66,12 @@ Usage
     \endtable
     With DebugSwitches { schurComplement 1; } every rank prints at the end
     its CPU seconds in the interior factorisation and substitutions and in
-    the interface system (master), and its wall-clock seconds in
-    communication.
+    the separator system and the partition (master), and its wall-clock
+    seconds in communication.
 
 SourceFiles
     schurComplement.C
+    schurComplementPartition.C
     schurComplementExchange.C
     schurComplementSolve.C
 
@@ -91,10 +102,26 @@ class schurComplement
 {
     // Private Data
 
-        //- First global cell of each rank (and the number of cells last)
-        labelList offsets_;
+        //- Part of the solve of each cell: the rank whose interior it is,
+        //- or -1 for a separator cell; the epoch it was made for
+        labelList part_;
+        label partitionEpoch_;
 
-        //- The blocks of this rank's rows and columns, in local cells
+        //- Per rank the cells whose corrections it computes: its interior
+        //- cells ascending (the master's followed by the separator)
+        List<labelList> solvedCells_;
+
+        //- The separator cells ascending, and the position of each cell
+        //- in it (-1: not a separator cell)
+        labelList separator_;
+        labelList separatorIndex_;
+
+        //- The global cells of this rank's system, ascending, and the
+        //- local cell of each global cell (-1: not in it)
+        labelList localCells_;
+        labelList localIndex_;
+
+        //- The blocks of this rank's system, in local cells
         autoPtr<beamSystem> local_;
 
         //- Epoch of the rank's system at the last factorisation
@@ -103,24 +130,21 @@ class schurComplement
         //- The partial factorisation of local_
         blockLU interior_;
 
-        //- Is a local cell an interface cell?
+        //- Is a local cell a separator cell?
         boolList isInterface_;
 
-        //- The blocks of this rank's interface rows in columns of other
-        //- ranks (global cells) and their values, 4 tensors each
-        DynamicList<labelPair> crossPositions_;
-        DynamicList<tensor> crossValues_;
-
-        //- Master: the interface cells of each rank (global cells, in the
-        //- rank's elimination order), the interface system and its solver
+        //- Master: the separator cells of each rank's system (global
+        //- cells, in the rank's elimination order), the separator system,
+        //- its solver and its last solution (6 per separator cell)
         List<labelList> interfaceCells_;
         autoPtr<beamSystem> interface_;
         autoPtr<blockLU> interfaceSolver_;
+        scalarList xS_;
 
         //- Solution work array of the local cells, in elimination order
         scalarList x_;
 
-        //- Does x_ hold the interface solution for the residuals of the
+        //- Does x_ hold the separator solution for the residuals of the
         //- last factorised system (Rn_, Rm_; the factorisation solves for
         //- them, sparing a solve() two messages)?
         bool pending_;
@@ -136,8 +160,8 @@ class schurComplement
         label sign_;
 
         //- Wall-clock seconds in communication, CPU seconds in the
-        //- interior factorisation and substitutions, in the interface
-        //- system
+        //- interior factorisation and substitutions, in the separator
+        //- system (and the partition)
         scalar commTime_;
         scalar interiorTime_;
         scalar interfaceTime_;
@@ -174,42 +198,47 @@ class schurComplement
 
     // Private Member Functions
 
-        //- The rank owning a global cell
-        label owner(const label cell) const;
+        //- The partition of the solve for the system's pattern and cell
+        //- centres (made on the master, the same on every rank)
+        void partition(const beamSystem& system);
 
-        //- Set offsets_ (once): the owned cells of every rank
-        void setOffsets(const label nCells);
+        //- solvedCells_, separator_ and separatorIndex_ of part_
+        void setParts();
 
-        //- Send every block to the rank of its row, the column references
-        //- to the rank of the column; fill local_, the interface marks and
-        //- the cross-rank blocks
+        //- Send every block to the rank whose interior it touches; fill
+        //- local_ and the separator marks (schurComplementExchange.C)
         void exchange(const beamSystem& system);
 
-        //- Master: the interface system of the gathered Schur complements
-        //- and cross-rank blocks (rank by rank: interface cells, Schur
-        //- positions in them, Schur values, cross positions, cross values)
+        //- Master: the separator system of the gathered parts of the Schur
+        //- complement (rank by rank: its separator cells, the positions in
+        //- them and the values)
         void assembleInterface
         (
             const List<labelList>& cells,
             const List<List<labelPair>>& schurPositions,
             const List<scalarList>& schurValues,
-            const List<List<labelPair>>& crossPositions,
-            const List<List<tensor>>& crossValues,
             const label epoch
         );
 
         //- The gathered blockLU for a system with a singular pivot block
         bool fallBack(beamSystem& system);
 
-        //- The right-hand side -R of the local cells into x_ (elimination
-        //- order), forward-substituted: its interface part reduced
+        //- The right-hand side -R of the interior cells into x_
+        //- (elimination order; zero at separator cells), forward-
+        //- substituted: its separator part reduced
         void reduce(const UList<vector>& Rn, const UList<vector>& Rm);
 
-        //- Master: the interface solution for the reduced right-hand
-        //- sides of the ranks (in place, 6 per interface cell)
-        void solveInterface(List<scalarList>& g);
+        //- Master: the separator solution (into xS_) for the separator's
+        //- residuals and the reduced right-hand sides of the ranks, and
+        //- into them (in place, 6 per separator cell of each rank)
+        void solveInterface
+        (
+            List<scalarList>& g,
+            const UList<vector>& Rn,
+            const UList<vector>& Rm
+        );
 
-        //- Back substitution of x_ (its interface part solved), and the
+        //- Back substitution of x_ (its separator part solved), and the
         //- corrections of all cells on every rank
         void finish(List<vector>& dw, List<vector>& dpsi);
 
@@ -232,7 +261,7 @@ public:
 
     // Member Functions
 
-        //- Factorise the interiors and the interface system; the same
+        //- Factorise the interiors and the separator system; the same
         //- result on every rank
         virtual bool factorise(beamSystem& system);
 
@@ -263,7 +292,8 @@ public:
             return commTime_;
         }
 
-        //- Number of interface cells of this rank at the last factorisation
+        //- Number of separator cells of this rank's system at the last
+        //- factorisation
         label nInterface() const
         {
             return local_.valid() ? local_->nCells() - interior_.nPivots() : 0;

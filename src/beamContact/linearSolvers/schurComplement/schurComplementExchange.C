@@ -10,9 +10,9 @@ License
     under the GNU General Public License version 3 or later.
 
 Description
-    The communication of schurComplement's factorisation: the owned cells
-    of the ranks, the blocks to the ranks of their rows with the interface
-    marks, and the master's interface system.
+    The communication of schurComplement's factorisation: the blocks to
+    the ranks of the interiors they touch, with the separator cells that
+    new blocks add, and the master's separator system.
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,50 +49,6 @@ void addBlock
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::label Foam::beamLinearSolvers::schurComplement::owner
-(
-    const label cell
-) const
-{
-    return label
-    (
-        std::upper_bound(offsets_.begin(), offsets_.end(), cell)
-      - offsets_.begin()
-    ) - 1;
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::setOffsets
-(
-    const label nCells
-)
-{
-    if (offsets_.size() == Pstream::nProcs() + 1 && offsets_.last() == nCells)
-    {
-        return;
-    }
-    // The owned cells as set by the Newton solver, else an even split
-    const label me = Pstream::myProcNo();
-    labelList starts(Pstream::nProcs());
-    starts[me] =
-        ownedSize() >= 0 ? ownedStart() : (nCells*me)/Pstream::nProcs();
-    Pstream::gatherList(starts);
-    Pstream::scatterList(starts);
-    offsets_.setSize(Pstream::nProcs() + 1);
-    SubList<label>(offsets_, Pstream::nProcs()) = starts;
-    offsets_.last() = nCells;
-    for (label p = 0; p < Pstream::nProcs(); ++p)
-    {
-        if (offsets_[p + 1] < offsets_[p])
-        {
-            FatalErrorInFunction
-                << "The owned cells of the ranks are not contiguous in rank"
-                << " order: first cells " << starts << abort(FatalError);
-        }
-    }
-}
-
-
 void Foam::beamLinearSolvers::schurComplement::exchange
 (
     const beamSystem& system
@@ -100,78 +56,47 @@ void Foam::beamLinearSolvers::schurComplement::exchange
 {
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
-    const label start = offsets_[me];
-    const label n = offsets_[me + 1] - start;
-    if (!local_.valid() || local_->nCells() != n)
-    {
-        local_.reset(new beamSystem(n));
-        epoch_ = -1;
-    }
-    beamSystem& local = local_();
-    local.reset();
-    isInterface_.setSize(n);
-    isInterface_ = false;
-    crossPositions_.clear();
-    crossValues_.clear();
 
-    // A block of one of this rank's rows: into local_ or, in a column of
-    // another rank, a cross-rank block (its row an interface cell)
-    auto keep = [&](const labelPair& p, const tensor* v)
-    {
-        const label r = p.first() - start;
-        if (owner(p.second()) == me)
-        {
-            addBlock(local, r, p.second() - start, v);
-        }
-        else
-        {
-            isInterface_[r] = true;
-            crossPositions_.append(p);
-            crossValues_.append(v[0]);
-            crossValues_.append(v[1]);
-            crossValues_.append(v[2]);
-            crossValues_.append(v[3]);
-        }
-    };
-
-    // Blocks of other ranks' rows to them; a column of another rank than
-    // the row's makes the column an interface cell of its rank
-    List<DynamicList<labelPair>> positions(nProcs);
-    List<DynamicList<tensor>> values(nProcs);
-    List<DynamicList<label>> marks(nProcs);
+    // The rank of each block: that of its interior cell, else (between
+    // separator cells) this one. A block joining two ranks' interiors
+    // stays here, its cells made separator cells
     const UList<labelPair>& pos = system.positions();
     const UList<beamSystem::block>& blocks = system.blocks();
+    List<DynamicList<label>> toRank(nProcs);
+    DynamicList<label> newSeparator;
     forAll(pos, b)
     {
-        const tensor v[4] =
-            {blocks[b].nw, blocks[b].npsi, blocks[b].mw, blocks[b].mpsi};
-        const label pr = owner(pos[b].first());
-        const label pc = owner(pos[b].second());
-        if (pr == me)
+        const label pr = part_[pos[b].first()];
+        const label pc = part_[pos[b].second()];
+        if (pr >= 0 && pc >= 0 && pr != pc)
         {
-            keep(pos[b], v);
+            newSeparator.append(pos[b].first());
+            newSeparator.append(pos[b].second());
+            toRank[me].append(b);
         }
         else
         {
-            positions[pr].append(pos[b]);
-            for (const tensor& t : v)
-            {
-                values[pr].append(t);
-            }
-        }
-        if (pc != pr)
-        {
-            if (pc == me)
-            {
-                isInterface_[pos[b].second() - start] = true;
-            }
-            else
-            {
-                marks[pc].append(pos[b].second());
-            }
+            toRank[pr >= 0 ? pr : (pc >= 0 ? pc : me)].append(b);
         }
     }
 
+    // This rank's blocks: its own and those the others send
+    List<List<labelPair>> P(nProcs);
+    List<List<tensor>> V(nProcs);
+    auto pack = [&](const label p)
+    {
+        P[p].setSize(toRank[p].size());
+        V[p].setSize(4*toRank[p].size());
+        forAll(toRank[p], k)
+        {
+            const label b = toRank[p][k];
+            P[p][k] = pos[b];
+            V[p][4*k] = blocks[b].nw;
+            V[p][4*k + 1] = blocks[b].npsi;
+            V[p][4*k + 2] = blocks[b].mw;
+            V[p][4*k + 3] = blocks[b].mpsi;
+        }
+    };
     if (Pstream::parRun())
     {
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
@@ -179,29 +104,97 @@ void Foam::beamLinearSolvers::schurComplement::exchange
         {
             if (p != me)
             {
+                pack(p);
                 UOPstream os(p, buffers);
-                os << positions[p] << values[p] << marks[p];
+                os << P[p] << V[p] << newSeparator;
             }
         }
         buffers.finishedSends();
+        bool changed = !newSeparator.empty();
+        for (const label c : newSeparator)
+        {
+            part_[c] = -1;
+        }
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
             {
                 UIPstream is(p, buffers);
-                List<labelPair> P;
-                List<tensor> V;
-                labelList M;
-                is >> P >> V >> M;
-                forAll(P, b)
+                labelList S;
+                is >> P[p] >> V[p] >> S;
+                changed = changed || !S.empty();
+                for (const label c : S)
                 {
-                    keep(P[b], &V[4*b]);
-                }
-                for (const label c : M)
-                {
-                    isInterface_[c - start] = true;
+                    part_[c] = -1;
                 }
             }
+        }
+        if (changed)
+        {
+            setParts();
+        }
+    }
+    pack(me);
+
+    // The cells of this rank's system: its interior and the separator
+    // cells of its blocks, ascending
+    localIndex_.setSize(system.nCells());
+    localIndex_ = -1;
+    for (const label c : solvedCells_[me])
+    {
+        if (part_[c] == me)
+        {
+            localIndex_[c] = 0;
+        }
+    }
+    for (const List<labelPair>& Pp : P)
+    {
+        for (const labelPair& p : Pp)
+        {
+            localIndex_[p.first()] = 0;
+            localIndex_[p.second()] = 0;
+        }
+    }
+    label n = 0;
+    forAll(localIndex_, c)
+    {
+        if (localIndex_[c] >= 0)
+        {
+            localIndex_[c] = n++;
+        }
+    }
+    labelList cells(n);
+    forAll(localIndex_, c)
+    {
+        if (localIndex_[c] >= 0)
+        {
+            cells[localIndex_[c]] = c;
+        }
+    }
+    if (!local_.valid() || cells != localCells_)
+    {
+        localCells_.transfer(cells);
+        local_.reset(new beamSystem(n));
+        epoch_ = -1;
+    }
+    beamSystem& local = local_();
+    local.reset();
+    isInterface_.setSize(n);
+    forAll(localCells_, l)
+    {
+        isInterface_[l] = part_[localCells_[l]] < 0;
+    }
+    forAll(P, p)
+    {
+        forAll(P[p], k)
+        {
+            addBlock
+            (
+                local,
+                localIndex_[P[p][k].first()],
+                localIndex_[P[p][k].second()],
+                &V[p][4*k]
+            );
         }
     }
 }
@@ -212,33 +205,16 @@ void Foam::beamLinearSolvers::schurComplement::assembleInterface
     const List<labelList>& cells,
     const List<List<labelPair>>& schurPositions,
     const List<scalarList>& schurValues,
-    const List<List<labelPair>>& crossPositions,
-    const List<List<tensor>>& crossValues,
     const label epoch
 )
 {
-    // The interface cells numbered rank by rank
-    labelList first(cells.size() + 1, 0);
-    forAll(cells, p)
-    {
-        first[p + 1] = first[p] + cells[p].size();
-    }
     if (!interface_.valid() || cells != interfaceCells_)
     {
         interfaceCells_ = cells;
-        interface_.reset(new beamSystem(first.last()));
+        interface_.reset(new beamSystem(separator_.size()));
     }
     beamSystem& S = interface_();
     S.reset();
-    labelList index(offsets_.last(), -1);
-    forAll(cells, p)
-    {
-        forAll(cells[p], k)
-        {
-            index[cells[p][k]] = first[p] + k;
-        }
-    }
-
     forAll(cells, p)
     {
         const List<labelPair>& P = schurPositions[p];
@@ -256,25 +232,16 @@ void Foam::beamLinearSolvers::schurComplement::assembleInterface
                     t[3].component(3*a + c) = v[6*(3 + a) + 3 + c];
                 }
             }
-            addBlock(S, first[p] + P[b].first(), first[p] + P[b].second(), t);
-        }
-        const List<labelPair>& C = crossPositions[p];
-        forAll(C, b)
-        {
-            const label r = index[C[b].first()];
-            const label c = index[C[b].second()];
-            if (r < 0 || c < 0)
-            {
-                FatalErrorInFunction
-                    << "Cross-rank block (" << C[b].first() << ' '
-                    << C[b].second() << ") of rank " << p
-                    << " between cells not both interface cells"
-                    << abort(FatalError);
-            }
-            addBlock(S, r, c, &crossValues[p][4*b]);
+            addBlock
+            (
+                S,
+                separatorIndex_[cells[p][P[b].first()]],
+                separatorIndex_[cells[p][P[b].second()]],
+                t
+            );
         }
     }
-    // The interface system follows the pattern epochs of the ranks'
+    // The separator system follows the pattern epochs of the ranks'
     if (epoch != epoch_)
     {
         S.compact();

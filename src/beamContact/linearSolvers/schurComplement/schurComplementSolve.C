@@ -10,8 +10,8 @@ License
     under the GNU General Public License version 3 or later.
 
 Description
-    schurComplement's solves: the right-hand side reduced to the interface,
-    the master's interface solution, the back substitution and the
+    schurComplement's solves: the right-hand side reduced to the separator,
+    the master's separator solution, the back substitution and the
     corrections of all cells on every rank.
 
 \*---------------------------------------------------------------------------*/
@@ -32,15 +32,16 @@ void Foam::beamLinearSolvers::schurComplement::reduce
     const UList<vector>& Rm
 )
 {
-    const label start = offsets_[Pstream::myProcNo()];
+    const label me = Pstream::myProcNo();
     const labelList& order = interior_.order();
     forAll(order, i)
     {
-        const label c = start + order[i];
+        const label c = localCells_[order[i]];
+        const bool own = part_[c] == me;
         for (int a = 0; a < 3; ++a)
         {
-            x_[6*i + a] = -Rn[c][a];
-            x_[6*i + 3 + a] = -Rm[c][a];
+            x_[6*i + a] = own ? -Rn[c][a] : 0;
+            x_[6*i + 3 + a] = own ? -Rm[c][a] : 0;
         }
     }
     interior_.forwardSubstitute(x_);
@@ -49,35 +50,50 @@ void Foam::beamLinearSolvers::schurComplement::reduce
 
 void Foam::beamLinearSolvers::schurComplement::solveInterface
 (
-    List<scalarList>& g
+    List<scalarList>& g,
+    const UList<vector>& Rn,
+    const UList<vector>& Rm
 )
 {
-    const label nG = interface_->nCells();
-    if (nG == 0)
+    const label nS = separator_.size();
+    if (nS == 0)
     {
         return;
     }
-    List<vector> rn(nG), rm(nG), xw, xpsi;
-    label k = 0;
-    for (const scalarList& gp : g)
+    // S x = -R_S + the ranks' reductions: solveAgain solves for -rn, -rm
+    List<vector> rn(nS), rm(nS), xw, xpsi;
+    forAll(separator_, k)
     {
-        for (label j = 0; j < gp.size()/6; ++j, ++k)
+        rn[k] = Rn[separator_[k]];
+        rm[k] = Rm[separator_[k]];
+    }
+    forAll(g, p)
+    {
+        const scalarList& gp = g[p];
+        forAll(interfaceCells_[p], j)
         {
-            rn[k] = -vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
-            rm[k] = -vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
+            const label k = separatorIndex_[interfaceCells_[p][j]];
+            rn[k] -= vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
+            rm[k] -= vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
         }
     }
     interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
-    k = 0;
-    for (scalarList& gp : g)
+    xS_.setSize(6*nS);
+    forAll(separator_, k)
     {
-        for (label j = 0; j < gp.size()/6; ++j, ++k)
+        for (int a = 0; a < 3; ++a)
         {
-            for (int a = 0; a < 3; ++a)
-            {
-                gp[6*j + a] = xw[k][a];
-                gp[6*j + 3 + a] = xpsi[k][a];
-            }
+            xS_[6*k + a] = xw[k][a];
+            xS_[6*k + 3 + a] = xpsi[k][a];
+        }
+    }
+    forAll(g, p)
+    {
+        scalarList& gp = g[p];
+        forAll(interfaceCells_[p], j)
+        {
+            const label k = separatorIndex_[interfaceCells_[p][j]];
+            std::copy(&xS_[6*k], &xS_[6*k] + 6, &gp[6*j]);
         }
     }
 }
@@ -91,39 +107,60 @@ void Foam::beamLinearSolvers::schurComplement::finish
 {
     phaseTimer timer;
     interior_.backSubstitute(x_);
-    const label start = offsets_[Pstream::myProcNo()];
+
+    // This rank's corrections: its interior cells ascending (the master's
+    // followed by the separator)
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
     const labelList& order = interior_.order();
-    const label nCells = offsets_.last();
-    scalarList all(6*nCells);
+    labelList at(order.size());
     forAll(order, i)
     {
-        std::copy(&x_[6*i], &x_[6*i] + 6, &all[6*(start + order[i])]);
+        at[order[i]] = i;
+    }
+    std::vector<int> counts(nProcs), displacements(nProcs + 1, 0);
+    for (label p = 0; p < nProcs; ++p)
+    {
+        counts[p] = 6*solvedCells_[p].size();
+        displacements[p + 1] = displacements[p] + counts[p];
+    }
+    scalarList all(displacements[nProcs]);
+    scalar* mine = &all[displacements[me]];
+    for (const label c : solvedCells_[me])
+    {
+        if (part_[c] == me)
+        {
+            const label i = at[localIndex_[c]];
+            mine = std::copy(&x_[6*i], &x_[6*i] + 6, mine);
+        }
+    }
+    if (Pstream::master())
+    {
+        std::copy(xS_.begin(), xS_.begin() + 6*separator_.size(), mine);
     }
     interiorTime_ += timer.cpu();
 
     // The corrections of all cells on every rank: one MPI_Allgatherv
     if (Pstream::parRun())
     {
-        const label nProcs = Pstream::nProcs();
-        std::vector<int> counts(nProcs), displacements(nProcs);
-        for (label p = 0; p < nProcs; ++p)
-        {
-            counts[p] = 6*(offsets_[p + 1] - offsets_[p]);
-            displacements[p] = 6*offsets_[p];
-        }
         MPI_Allgatherv
         (
             MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, all.data(), counts.data(),
             displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD
         );
     }
+    const label nCells = part_.size();
     dw.setSize(nCells);
     dpsi.setSize(nCells);
-    for (label c = 0; c < nCells; ++c)
+    for (label p = 0; p < nProcs; ++p)
     {
-        const scalar* xc = &all[6*c];
-        dw[c] = vector(xc[0], xc[1], xc[2]);
-        dpsi[c] = vector(xc[3], xc[4], xc[5]);
+        const scalar* xp = &all[displacements[p]];
+        for (const label c : solvedCells_[p])
+        {
+            dw[c] = vector(xp[0], xp[1], xp[2]);
+            dpsi[c] = vector(xp[3], xp[4], xp[5]);
+            xp += 6;
+        }
     }
     commTime_ += timer.wall();
 }
@@ -145,7 +182,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         return;
     }
     // The residuals of the factorised system (replicated: the same answer
-    // on every rank): its interface solution is in x_ already
+    // on every rank): its separator solution is in x_ already
     if (pending_ && Rn == Rn_ && Rm == Rm_)
     {
         pending_ = false;
@@ -158,7 +195,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     reduce(Rn, Rm);
     interiorTime_ += timer.cpu();
 
-    // The reduced right-hand sides to the master, its interface solution
+    // The reduced right-hand sides to the master, its separator solution
     // of each rank's cells back
     const label n = local_->nCells();
     const label nPivots = interior_.nPivots();
@@ -185,7 +222,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
             is >> g[p];
         }
         commTime_ += timer.wall();
-        solveInterface(g);
+        solveInterface(g, Rn, Rm);
         interfaceTime_ += timer.cpu();
         for (label p = 1; p < nProcs; ++p)
         {
