@@ -59,6 +59,7 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     beamLinearSolver(),
     part_(),
     partitionEpoch_(-1),
+    partVersion_(0),
     local_(),
     epoch_(-1),
     interior_(dictionary()),
@@ -116,10 +117,6 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
 
     // The interior of this rank, and the system's own right-hand side
     // reduced to the separator (the solve that follows, most of the time)
-    if (system.epoch() != epoch_)
-    {
-        local_->compact();
-    }
     interior_.setInterface(isInterface_);
     const bool ok = interior_.factorise(local_());
     const label n = local_->nCells();

@@ -103,9 +103,11 @@ class schurComplement
     // Private Data
 
         //- Part of the solve of each cell: the rank whose interior it is,
-        //- or -1 for a separator cell; the epoch it was made for
+        //- or -1 for a separator cell; the epoch it was made for, and a
+        //- counter of its changes
         labelList part_;
         label partitionEpoch_;
+        label partVersion_;
 
         //- Per rank the cells whose corrections it computes: its interior
         //- cells ascending (the master's followed by the separator)
@@ -121,11 +123,22 @@ class schurComplement
         labelList localCells_;
         labelList localIndex_;
 
-        //- The blocks of this rank's system, in local cells
+        //- The blocks of this rank's system, in local cells (made anew at
+        //- every epoch of the system)
         autoPtr<beamSystem> local_;
 
-        //- Epoch of the rank's system at the last factorisation
+        //- Epoch of the system at the last factorisation
         label epoch_;
+
+        //- Per rank: the (pattern version, part version) of the last
+        //- block positions sent to it: while they hold, only the values
+        //- of the blocks are sent
+        List<labelPair> sentFor_;
+
+        //- Per rank (this one too): the positions of the blocks last
+        //- received from it, and the block of local_ of each
+        List<List<labelPair>> received_;
+        List<labelList> slots_;
 
         //- The partial factorisation of local_
         blockLU interior_;

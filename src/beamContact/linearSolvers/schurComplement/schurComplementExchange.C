@@ -57,6 +57,17 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
 
+    // A new epoch (a load step): the local system and every message's
+    // positions anew
+    if (system.epoch() != epoch_)
+    {
+        local_.clear();
+        sentFor_ = labelPair(-1, -1);
+    }
+    sentFor_.setSize(nProcs, labelPair(-1, -1));
+    received_.setSize(nProcs);
+    slots_.setSize(nProcs);
+
     // The rank of each block: that of its interior cell, else (between
     // separator cells) this one. A block joining two ranks' interiors
     // stays here, its cells made separator cells
@@ -80,23 +91,38 @@ void Foam::beamLinearSolvers::schurComplement::exchange
         }
     }
 
-    // This rank's blocks: its own and those the others send
-    List<List<labelPair>> P(nProcs);
-    List<List<tensor>> V(nProcs);
+    // The values of the blocks to a rank (36 per block, as they are laid
+    // out), their positions only if the pattern or the parts changed
+    static_assert(sizeof(beamSystem::block) == 36*sizeof(scalar), "block");
+    const labelPair version(system.patternVersion(), partVersion_);
+    List<scalarList> values(nProcs);
     auto pack = [&](const label p)
     {
-        P[p].setSize(toRank[p].size());
-        V[p].setSize(4*toRank[p].size());
-        forAll(toRank[p], k)
+        values[p].setSize(36*toRank[p].size());
+        scalar* v = values[p].data();
+        for (const label b : toRank[p])
         {
-            const label b = toRank[p][k];
-            P[p][k] = pos[b];
-            V[p][4*k] = blocks[b].nw;
-            V[p][4*k + 1] = blocks[b].npsi;
-            V[p][4*k + 2] = blocks[b].mw;
-            V[p][4*k + 3] = blocks[b].mpsi;
+            const scalar* x = &blocks[b].nw.xx();
+            v = std::copy(x, x + 36, v);
         }
     };
+    auto positionsTo = [&](const label p)
+    {
+        List<labelPair> P(toRank[p].size());
+        forAll(P, k)
+        {
+            P[k] = pos[toRank[p][k]];
+        }
+        return P;
+    };
+    bool newPositions = false;
+    if (sentFor_[me] != version)
+    {
+        received_[me] = positionsTo(me);
+        slots_[me].clear();
+        newPositions = true;
+    }
+    pack(me);
     if (Pstream::parRun())
     {
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
@@ -106,7 +132,13 @@ void Foam::beamLinearSolvers::schurComplement::exchange
             {
                 pack(p);
                 UOPstream os(p, buffers);
-                os << P[p] << V[p] << newSeparator;
+                const bool resend = sentFor_[p] != version;
+                os << resend;
+                if (resend)
+                {
+                    os << positionsTo(p);
+                }
+                os << values[p] << newSeparator;
             }
         }
         buffers.finishedSends();
@@ -120,8 +152,16 @@ void Foam::beamLinearSolvers::schurComplement::exchange
             if (p != me)
             {
                 UIPstream is(p, buffers);
+                bool resent;
+                is >> resent;
+                if (resent)
+                {
+                    is >> received_[p];
+                    slots_[p].clear();
+                    newPositions = true;
+                }
                 labelList S;
-                is >> P[p] >> V[p] >> S;
+                is >> values[p] >> S;
                 changed = changed || !S.empty();
                 for (const label c : S)
                 {
@@ -129,72 +169,99 @@ void Foam::beamLinearSolvers::schurComplement::exchange
                 }
             }
         }
+        sentFor_ = version;
         if (changed)
         {
             setParts();
+            newPositions = true;
         }
     }
-    pack(me);
+    sentFor_[me] = version;
 
     // The cells of this rank's system: its interior and the separator
     // cells of its blocks, ascending
-    localIndex_.setSize(system.nCells());
-    localIndex_ = -1;
-    for (const label c : solvedCells_[me])
+    if (newPositions || !local_.valid())
     {
-        if (part_[c] == me)
+        localIndex_.setSize(system.nCells());
+        localIndex_ = -1;
+        for (const label c : solvedCells_[me])
         {
-            localIndex_[c] = 0;
+            if (part_[c] == me)
+            {
+                localIndex_[c] = 0;
+            }
+        }
+        for (const List<labelPair>& Pp : received_)
+        {
+            for (const labelPair& p : Pp)
+            {
+                localIndex_[p.first()] = 0;
+                localIndex_[p.second()] = 0;
+            }
+        }
+        label n = 0;
+        forAll(localIndex_, c)
+        {
+            if (localIndex_[c] >= 0)
+            {
+                localIndex_[c] = n++;
+            }
+        }
+        labelList cells(n);
+        forAll(localIndex_, c)
+        {
+            if (localIndex_[c] >= 0)
+            {
+                cells[localIndex_[c]] = c;
+            }
+        }
+        if (!local_.valid() || cells != localCells_)
+        {
+            localCells_.transfer(cells);
+            local_.reset(new beamSystem(n));
+            for (labelList& s : slots_)
+            {
+                s.clear();
+            }
+        }
+        isInterface_.setSize(n);
+        forAll(localCells_, l)
+        {
+            isInterface_[l] = part_[localCells_[l]] < 0;
         }
     }
-    for (const List<labelPair>& Pp : P)
-    {
-        for (const labelPair& p : Pp)
-        {
-            localIndex_[p.first()] = 0;
-            localIndex_[p.second()] = 0;
-        }
-    }
-    label n = 0;
-    forAll(localIndex_, c)
-    {
-        if (localIndex_[c] >= 0)
-        {
-            localIndex_[c] = n++;
-        }
-    }
-    labelList cells(n);
-    forAll(localIndex_, c)
-    {
-        if (localIndex_[c] >= 0)
-        {
-            cells[localIndex_[c]] = c;
-        }
-    }
-    if (!local_.valid() || cells != localCells_)
-    {
-        localCells_.transfer(cells);
-        local_.reset(new beamSystem(n));
-        epoch_ = -1;
-    }
+
+    // The blocks into it: the slot of each received block found once per
+    // positions received
     beamSystem& local = local_();
     local.reset();
-    isInterface_.setSize(n);
-    forAll(localCells_, l)
+    forAll(received_, p)
     {
-        isInterface_[l] = part_[localCells_[l]] < 0;
-    }
-    forAll(P, p)
-    {
-        forAll(P[p], k)
+        const List<labelPair>& P = received_[p];
+        labelList& slot = slots_[p];
+        if (slot.size() != P.size())
         {
-            addBlock
-            (
-                local,
-                localIndex_[P[p][k].first()],
-                localIndex_[P[p][k].second()],
-                &V[p][4*k]
-            );
+            slot.setSize(P.size());
+            forAll(P, k)
+            {
+                const beamSystem::block& b = local
+                (
+                    localIndex_[P[k].first()],
+                    localIndex_[P[k].second()]
+                );
+                slot[k] = label(&b - local.blocks().cdata());
+            }
+        }
+        UList<beamSystem::block>& B = local.blocks();
+        const scalar* v = values[p].cdata();
+        for (const label k : slot)
+        {
+            scalar* x = &B[k].nw.xx();
+            for (int j = 0; j < 36; ++j)
+            {
+                x[j] += v[j];
+            }
+            v += 36;
         }
     }
 }

@@ -274,6 +274,7 @@ void Foam::beamLinearSolvers::schurComplement::partition
 
 void Foam::beamLinearSolvers::schurComplement::setParts()
 {
+    ++partVersion_;
     const label nProcs = Pstream::nProcs();
     labelList counts(nProcs + 1, 0);
     for (const label p : part_)
