@@ -216,16 +216,17 @@ def use_solver(case, entry):
 
 
 def run_schur(check, label, tutorial, name, serial, time, entries=(),
-              edit=None, converged_only=False):
-    """The case on 2 ranks with linearSolver schurComplement (the
-    distributed substructuring solve) against the serial blockLU run."""
-    c = bc.prepare(tutorial, "parallel_%s_schur" % name, entries)
+              edit=None, converged_only=False, ranks=2):
+    """The case on ranks ranks (default 2) with linearSolver
+    schurComplement (the distributed substructuring solve) against the
+    serial blockLU run."""
+    c = bc.prepare(tutorial, "parallel_%s_schur%d" % (name, ranks), entries)
     if edit:
         edit(c)
     use_solver(c, "schurComplement")
     debug_switch(c)
-    bc.run_parallel(c, 2)
-    compare(check, label + ", schurComplement", serial, c, 2, time,
+    bc.run_parallel(c, ranks)
+    compare(check, label + ", schurComplement", serial, c, ranks, time,
             converged_only)
     return c
 
@@ -233,15 +234,17 @@ def run_schur(check, label, tutorial, name, serial, time, entries=(),
 def run_case(check, label, tutorial, name, ranks, time, entries=(),
              edit=None, schur=False):
     """Serial and parallel runs of a tutorial (on each number of ranks),
-    compared, and with schur also on 2 ranks with schurComplement; the
-    serial and parallel cases."""
+    compared, and with schur also with schurComplement on each number of
+    ranks; the serial and parallel cases."""
     serial, par = case_pair(tutorial, name, entries, edit)
     bc.run(serial)
     for n in ranks:
         bc.run_parallel(par, n)
         compare(check, label, serial, par, n, time)
     if schur:
-        run_schur(check, label, tutorial, name, serial, time, entries, edit)
+        for n in ranks:
+            run_schur(check, label, tutorial, name, serial, time, entries,
+                      edit, ranks=n)
     return serial, par
 
 

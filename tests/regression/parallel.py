@@ -11,7 +11,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   (self-contact, one per rank, to t = 1.8: in contact from 1.67), and the
   tutorial tutorials/parallel/net20x20 to t = 0.1, each to the end of
   its (shortened) run; each also with linearSolver schurComplement (the
-  distributed substructuring solve) on 2 ranks, against the serial
+  distributed substructuring solve: the separator of a bisection of the
+  cell centres; on 3 ranks for the strand, two levels of bisection, one
+  part of one rank and one of two) on the same ranks, against the serial
   blockLU run (round-off: the sums of the elimination in another order;
   for the net20x20 the same Newton solves cut back, whose residuals are
   not compared: the diverging iterations amplify round-off).
