@@ -91,7 +91,7 @@ TEST_CASE
 
     // J = K - p B G, factorised
     beamSystem J(K);
-    stencil.addProducts(D, labelRange(0, 2*n), J);
+    stencil.addProducts(D, J);
     autoPtr<beamLinearSolver> solver(newSolver("blockLU"));
     List<vector> dw, dpsi;
     REQUIRE(solver->solve(J, dw, dpsi));

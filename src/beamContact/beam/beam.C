@@ -222,21 +222,25 @@ void Foam::beam::assemble
     const scalar t,
     beamSystem& system,
     const bool jac,
-    const scalar tPrescribed
+    const scalar tPrescribed,
+    const UList<bool>& ownRows
 )
 {
     endsConverged_ = true;
     updateEnd(0, t, tPrescribed);
     updateEnd(1, t, tPrescribed);
 
-    evaluateFaces(&system, jac);
+    evaluateFaces(&system, jac, ownRows);
 
     if (lineLoad_.valid())
     {
         const vector f = lineLoad_->value(t)*dL_;
         for (label i = 0; i < nCells_; ++i)
         {
-            system.addResidual(start_ + i, f, Zero);
+            if (ownRows.empty() || ownRows[start_ + i])
+            {
+                system.addResidual(start_ + i, f, Zero);
+            }
         }
     }
 }

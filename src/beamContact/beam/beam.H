@@ -216,17 +216,30 @@ private:
             const scalar tPrescribed
         );
 
-        //- Evaluate all faces of the current state and, given a system,
-        //- add their contributions to it
-        void evaluateFaces(beamSystem* system, const bool jac);
+        //- Evaluate the faces of the current state and, given a system,
+        //- add their contributions to it: to the rows of ownRows (empty:
+        //- all), with jac only the faces of those rows
+        void evaluateFaces
+        (
+            beamSystem* system,
+            const bool jac,
+            const UList<bool>& ownRows = UList<bool>()
+        );
 
         //- The rigid-body motions of the reference configuration that
         //- the end conditions leave free, described for a message
         //- (empty: the beam is held)
         stringList freeMotions() const;
 
-        //- Add the contributions of face fi to the residual/Jacobian
-        void addFace(const label fi, beamSystem& system, const bool jac) const;
+        //- Add the contributions of face fi to the residual/Jacobian (the
+        //- rows of ownRows; empty: both)
+        void addFace
+        (
+            const label fi,
+            beamSystem& system,
+            const bool jac,
+            const UList<bool>& ownRows
+        ) const;
 
 
 public:
@@ -328,13 +341,16 @@ public:
             //- tPrescribed != t (Newton predictor, jac only) the prescribed
             //- end values are those of tPrescribed and their change to t
             //- enters the residual linearised: the step starts from the
-            //- tangent of the last converged state instead of a jump
+            //- tangent of the last converged state instead of a jump. A
+            //- parallel run: the rows of ownRows (per global cell; empty:
+            //- all), and with jac only their faces
             void assemble
             (
                 const scalar t,
                 beamSystem& system,
                 const bool jac,
-                const scalar tPrescribed
+                const scalar tPrescribed,
+                const UList<bool>& ownRows = UList<bool>()
             );
 
             //- Evaluate the end nodes (and, if faces, the faces) at time t

@@ -18,7 +18,8 @@ void Foam::beam::addFace
 (
     const label fi,
     beamSystem& system,
-    const bool jac
+    const bool jac,
+    const UList<bool>& ownRows
 ) const
 {
     const beamFace& f = faces_[fi];
@@ -73,7 +74,7 @@ void Foam::beam::addFace
     for (label ri = 0; ri < 2; ++ri)
     {
         const label row = rows[ri];
-        if (row < 0)
+        if (row < 0 || (!ownRows.empty() && !ownRows[row]))
         {
             continue;
         }
@@ -109,7 +110,12 @@ void Foam::beam::addFace
 }
 
 
-void Foam::beam::evaluateFaces(beamSystem* system, const bool jac)
+void Foam::beam::evaluateFaces
+(
+    beamSystem* system,
+    const bool jac,
+    const UList<bool>& ownRows
+)
 {
     const vector CN = viscous_.CN();
     const vector CM = viscous_.CM();
@@ -118,6 +124,15 @@ void Foam::beam::evaluateFaces(beamSystem* system, const bool jac)
     {
         const bool first = (fi == 0);
         const bool last = (fi == nCells_);
+        if
+        (
+            jac && !ownRows.empty()
+         && !(!first && ownRows[start_ + fi - 1])
+         && !(!last && ownRows[start_ + fi])
+        )
+        {
+            continue;
+        }
 
         const vector rL = first ? end_[0].r : r0_[fi - 1] + w_[fi - 1];
         const vector rR = last ? end_[1].r : r0_[fi] + w_[fi];
@@ -134,7 +149,7 @@ void Foam::beam::evaluateFaces(beamSystem* system, const bool jac)
         );
         if (system)
         {
-            addFace(fi, *system, jac);
+            addFace(fi, *system, jac, ownRows);
         }
     }
 }

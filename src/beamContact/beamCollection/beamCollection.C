@@ -30,7 +30,11 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     nCells_(0),
     local_(),
     offset_(0),
-    nLocalCells_(0)
+    nLocalCells_(0),
+    ownRows_(),
+    assembles_(),
+    assemblesAll_(),
+    rowsOfBeams_(true)
 {
     if (nSides_ < 3 || nSides_ > 1000)
     {
@@ -102,6 +106,7 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
         }
     }
     nLocalCells_ = nCells_;
+    setRowsOfBeams();
 }
 
 

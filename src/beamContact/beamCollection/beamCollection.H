@@ -43,6 +43,7 @@ Usage
 
 SourceFiles
     beamCollection.C
+    beamCollectionRows.C
     beamCollectionDistribute.C
 
 \*---------------------------------------------------------------------------*/
@@ -87,6 +88,21 @@ class beamCollection
         //- Number of cells of this rank
         label nLocalCells_;
 
+        //- The rows this rank assembles: per cell, and per beam does it
+        //- assemble any of the beam's rows, all of them?
+        boolList ownRows_;
+        boolList assembles_;
+        boolList assemblesAll_;
+
+        //- Are they the rows of this rank's beams (no partition)?
+        bool rowsOfBeams_;
+
+
+    // Private Member Functions
+
+        //- The rows of this rank's beams
+        void setRowsOfBeams();
+
 
 public:
 
@@ -114,6 +130,41 @@ public:
         bool local(const label bi) const
         {
             return local_[bi];
+        }
+
+        //- A parallel run: the rows this rank assembles, those of the cells
+        //- whose rank is its own (rowPartition; empty: the rows of its
+        //- beams). Each row is assembled on one rank, whole, in the serial
+        //- order (beamCollectionRows.C)
+        void setRowRanks(const labelUList& rank);
+
+        //- Does this rank assemble the row of cell c?
+        bool ownsRow(const label c) const
+        {
+            return ownRows_[c];
+        }
+
+        //- Per cell: does this rank assemble its row?
+        const boolList& ownRows() const
+        {
+            return ownRows_;
+        }
+
+        //- Does this rank assemble any row of beam bi? All of them?
+        bool assembles(const label bi) const
+        {
+            return assembles_[bi];
+        }
+
+        bool assemblesAll(const label bi) const
+        {
+            return assemblesAll_[bi];
+        }
+
+        //- Are the rows this rank assembles those of its beams?
+        bool rowsOfBeams() const
+        {
+            return rowsOfBeams_;
         }
 
         //- Global (serial) number of the first cell of this rank

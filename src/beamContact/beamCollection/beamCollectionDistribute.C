@@ -93,6 +93,7 @@ void Foam::beamCollection::distribute(const polyMesh& mesh)
             << " hold the beams in the order of constant/beamProperties. "
             << advice << nl << exit(FatalError);
     }
+    setRowsOfBeams();
 }
 
 

@@ -74,13 +74,21 @@ void Foam::beamModel::assemble
     const scalar te = integrator_->evaluationTime(t);
     const scalar tpe = tPrescribed == t ? te : tPrescribed;
     integrator_->toEvaluationState(beams_, t);
+
+    // A parallel run: the rows of the system's partition (those of this
+    // rank's beams if it has none)
+    beams_.setRowRanks(system.rowRanks());
     forAll(beams_, bi)
     {
         beam& b = beams_[bi];
         b.viscous().setFactor(integrator_->strainRateFactor(bi, t));
-        if (beams_.local(bi))
+        if (beams_.assemblesAll(bi))
         {
             b.assemble(te, system, jac, tpe);
+        }
+        else if (beams_.assembles(bi))
+        {
+            b.assemble(te, system, jac, tpe, beams_.ownRows());
         }
         else
         {
@@ -112,22 +120,41 @@ void Foam::beamModel::assemble
     {
         Lmax = max(Lmax, b.length());
     }
+    // (of the faces of its rows: those it evaluated)
     List<scalar> maxima(2, Zero);
     forAll(beams_, bi)
     {
         const beam& b = beams_[bi];
-        if (!beams_.local(bi))
+        if (!beams_.assembles(bi))
         {
             continue;
         }
-        for (const beamFace& f : b.faces())
+        const bool all = beams_.assemblesAll(bi);
+        forAll(b.faces(), fi)
         {
-            maxima[0] = max(maxima[0], max(mag(f.n), mag(f.m)/Lmax));
+            const beamFace& f = b.faces()[fi];
+            if
+            (
+                all
+             || (fi > 0 && beams_.ownsRow(b.start() + fi - 1))
+             || (fi < b.nCells() && beams_.ownsRow(b.start() + fi))
+            )
+            {
+                maxima[0] = max(maxima[0], max(mag(f.n), mag(f.m)/Lmax));
+            }
         }
         maxima[1] = max(maxima[1], b.endsConverged() ? 0 : 1);
     }
     timer_.timeIncrement();
-    system.sumResiduals(beams_.offset(), beams_.nLocalCells(), maxima);
+    if (beams_.rowsOfBeams())
+    {
+        system.sumResiduals(beams_.offset(), beams_.nLocalCells(), maxima);
+    }
+    else
+    {
+        // (rows of no contiguous range: each sent with its cell)
+        system.sumResiduals(0, 0, maxima);
+    }
     communicationTime_ += timer_.timeIncrement();
     largestResultant_ = maxima[0];
     endsConverged_ = maxima[1] == 0;

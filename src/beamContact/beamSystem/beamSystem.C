@@ -66,7 +66,8 @@ Foam::beamSystem::beamSystem(const label nCells)
     used_(),
     sent_(),
     received_(),
-    centres_(),
+    rowRanks_(),
+    separator_(),
     patternVersion_(++versions_),
     epoch_(++versions_)
 {}

@@ -35,7 +35,8 @@ SourceFiles
 #define beamSystem_H
 
 #include "tensor.H"
-#include "point.H"
+#include "boolList.H"
+#include "Pstream.H"
 #include "FixedList.H"
 #include "DynamicList.H"
 #include "labelPair.H"
@@ -88,9 +89,11 @@ private:
         List<scalar> sent_;
         List<scalar> received_;
 
-        //- Centres of the cells (empty: not set): the geometry by which a
-        //- distributed solver partitions the cells
-        List<point> centres_;
+        //- A parallel run: the rank that assembles the row of each cell,
+        //- and the separator cells of the distributed solve (rowPartition;
+        //- empty: not set)
+        labelList rowRanks_;
+        boolList separator_;
 
         //- Pattern version: a new one from versions_ at every change
         label patternVersion_;
@@ -134,16 +137,33 @@ public:
             return nCells_;
         }
 
-        //- Set the centres of all cells (the same on every rank)
-        void setCentres(const UList<point>& centres)
+        //- Set the partition of the rows (the same on every rank)
+        void setPartition
+        (
+            const labelUList& rowRanks,
+            const UList<bool>& separator
+        )
         {
-            centres_ = centres;
+            rowRanks_ = rowRanks;
+            separator_ = separator;
         }
 
-        //- Centres of the cells (empty if not set)
-        const List<point>& centres() const
+        //- The rank that assembles each cell's row (empty if not set)
+        const labelList& rowRanks() const
         {
-            return centres_;
+            return rowRanks_;
+        }
+
+        //- Does this rank add the row of cell c (every row: no partition)?
+        bool ownsRow(const label c) const
+        {
+            return rowRanks_.empty() || rowRanks_[c] == Pstream::myProcNo();
+        }
+
+        //- Is a cell a separator cell of the distributed solve?
+        const boolList& separator() const
+        {
+            return separator_;
         }
 
         //- Add to the residual of a cell

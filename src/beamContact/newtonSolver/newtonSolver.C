@@ -55,6 +55,7 @@ Foam::newtonSolver::newtonSolver
     correctionTolerance_(-1),
     linearSolver_(),
     system_(nCells),
+    partition_(),
     dw_(),
     dpsi_(),
     iterations_(0),
@@ -181,8 +182,9 @@ void Foam::newtonSolver::start
     const bool eigenvalues
 )
 {
-    // A distributed linear solver owns the rows of this rank's cells and
-    // partitions its solve by where the cells are (the replicated state)
+    // A distributed linear solver owns the rows of this rank's cells; the
+    // rows are assembled by the ranks of a bisection of the cell centres
+    // (the replicated state) and of the last step's pattern
     if (Pstream::parRun())
     {
         linearSolver_->setOwnedCells
@@ -199,7 +201,8 @@ void Foam::newtonSolver::start
                 centres[c++] = b.r0()[i] + b.w()[i];
             }
         }
-        system_.setCentres(centres);
+        partition_.update(system_, centres);
+        system_.setPartition(partition_.rank(), partition_.separator());
     }
     iterations_ = 0;
     startSign_ = 0;

@@ -93,6 +93,7 @@ SourceFiles
 #include "beamModel.H"
 #include "beamLinearSolver.H"
 #include "tangentEigenvalues.H"
+#include "rowPartition.H"
 #include "clockTime.H"
 #include "wordList.H"
 
@@ -121,6 +122,10 @@ class newtonSolver
 
         //- The coupled system (residuals, tangent blocks)
         beamSystem system_;
+
+        //- A parallel run: the ranks that assemble the rows (set in the
+        //- system at the start of every step)
+        rowPartition partition_;
 
         //- Corrections
         List<vector> dw_;

@@ -111,7 +111,6 @@ void Foam::multiplierStencil::gapChanges
 void Foam::multiplierStencil::addProducts
 (
     const scalarUList& c,
-    const labelRange& rows,
     beamSystem& system
 ) const
 {
@@ -123,7 +122,7 @@ void Foam::multiplierStencil::addProducts
         }
         for (label e = force_[j]; e < force_[j + 1]; ++e)
         {
-            if (!rows.found(forceCell_[e]))
+            if (!system.ownsRow(forceCell_[e]))
             {
                 continue;
             }

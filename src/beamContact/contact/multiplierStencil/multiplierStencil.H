@@ -32,7 +32,6 @@ SourceFiles
 #include "scalarField.H"
 #include "DynamicList.H"
 #include "beamSystem.H"
-#include "labelRange.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -98,12 +97,11 @@ public:
 
         //- Subtract c_j B_j G_j (the forces of unit multipliers times the
         //- gap gradients) of each contact j from the blocks of a system
-        //- in the rows of the given cells (a parallel run: this rank's):
-        //- the tangent's penalty stiffness raised by c_j
+        //- in the rows it owns (beamSystem::ownsRow; a parallel run: this
+        //- rank's): the tangent's penalty stiffness raised by c_j
         void addProducts
         (
             const scalarUList& c,
-            const labelRange& rows,
             beamSystem& system
         ) const;
 

@@ -18,22 +18,11 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::multiplierStep::multiplierStep
-(
-    const label nCells,
-    const labelRange& rows
-)
-:
-    nCells_(nCells),
-    rows_(rows),
-    system_(),
-    solver_()
-{}
-
-
 Foam::multiplierStep::multiplierStep(const label nCells)
 :
-    multiplierStep(nCells, labelRange(0, nCells))
+    nCells_(nCells),
+    system_(),
+    solver_()
 {}
 
 
@@ -94,7 +83,7 @@ Foam::beamLinearSolver* Foam::multiplierStep::secondTangent
     {
         system_() = system;
     }
-    stencil.addProducts(raise, rows_, system_());
+    stencil.addProducts(raise, system_());
     return solver_->factorise(system_()) ? solver_.get() : nullptr;
 }
 

@@ -82,9 +82,6 @@ private:
         //- Number of cells of the system
         label nCells_;
 
-        //- The cells whose rows this rank assembles (all in a serial run)
-        labelRange rows_;
-
         //- The second tangent J' and its solver
         autoPtr<beamSystem> system_;
         autoPtr<beamLinearSolver> solver_;
@@ -94,12 +91,9 @@ public:
 
     // Constructors
 
-        //- Construct for the number of cells, of which this rank assembles
-        //- the rows of the cells rows (a parallel run: the ranks' parts of
-        //- the second tangent add up to it)
-        multiplierStep(const label nCells, const labelRange& rows);
-
-        //- Construct for the number of cells, all rows assembled here
+        //- Construct for the number of cells (a parallel run: each rank
+        //- adds the rows its system owns, and the ranks' parts of the
+        //- second tangent add up to it)
         explicit multiplierStep(const label nCells);
 
 

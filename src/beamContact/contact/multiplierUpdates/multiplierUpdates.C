@@ -14,17 +14,13 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::multiplierUpdates::multiplierUpdates
-(
-    const label nCells,
-    const labelRange& rows
-)
+Foam::multiplierUpdates::multiplierUpdates(const label nCells)
 :
     updates_(0),
     stepUpdates_(0),
     switchingTrusted_(true),
     dynamic_(false),
-    step_(nCells, rows)
+    step_(nCells)
 {}
 
 

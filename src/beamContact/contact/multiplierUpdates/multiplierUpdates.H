@@ -152,9 +152,8 @@ public:
 
     // Constructors
 
-        //- Construct for a system of nCells cells, of which this rank
-        //- assembles the rows of the cells rows (all in a serial run)
-        multiplierUpdates(const label nCells, const labelRange& rows);
+        //- Construct for a system of nCells cells
+        explicit multiplierUpdates(const label nCells);
 
 
     // Member Functions

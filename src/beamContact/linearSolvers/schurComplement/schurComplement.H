@@ -17,19 +17,18 @@ Description
     them; each rank eliminates its interior, the master solves the system
     of the separator only.
 
-    - The partition of the solve (at the first factorisation of every load
-      step): recursive coordinate bisection of the cell centres
-      (beamSystem::centres(), the replicated state), each cut placed in
-      the middle fifth of its cells where it crosses the fewest blocks of
-      the system's pattern (gathered on the master), along the axis where
-      that is fewest; the cells of the crossing blocks' greedy vertex
-      cover are the separator. It is not the ranks' beams: on a net all of
-      whose contacts join a rank's beams to the other's, a cut between two
-      beams of one direction crosses only the beams of the other, one cell
-      each.
-    - A block whose row is an interior cell goes to that cell's rank, else
-      a block whose column is one to that rank; a block between separator
-      cells stays where it was assembled (one exchange per factorisation).
+    - The partition (rowPartition, at the first factorisation of every load
+      step): the system's, which the Newton solver makes at the start of
+      every step by bisection of the cell centres, and by which the ranks
+      assemble the rows (a system without one: a bisection of the cell
+      numbers). It is not the ranks' beams: on a net all of whose contacts
+      join a rank's beams to the other's, a cut between two beams of one
+      direction crosses only the beams of the other, one cell each.
+    - A block whose row is an interior cell goes to that cell's rank (it
+      was assembled there), else a block whose column is one to that rank;
+      a block between separator cells stays where it was assembled (one
+      exchange per factorisation, the values only while the pattern
+      holds).
       A block joining the interiors of two ranks (a contact that appeared
       in the step) makes both its cells separator cells, on every rank.
     - Each rank's system: its interior cells and the separator cells its
@@ -46,7 +45,7 @@ Description
       reduced right-hand side of the system's own residuals along with the
       Schur complement, and gets the separator solution back with the
       result: a solve() takes four message rounds (the exchange's two,
-      the master's, the allgather), and a partition two more.
+      the master's, the allgather).
     - The sign of the determinant: the product of the interior pivot
       blocks' signs of all ranks and of the separator system's.
     - A singular interior pivot block on any rank: the system (and any
@@ -66,8 +65,8 @@ Usage
     \endtable
     With DebugSwitches { schurComplement 1; } every rank prints at the end
     its CPU seconds in the interior factorisation and substitutions and in
-    the separator system and the partition (master), and its wall-clock
-    seconds in communication.
+    the separator system (master), and its wall-clock seconds in
+    communication.
 
 SourceFiles
     schurComplement.C
@@ -211,8 +210,7 @@ class schurComplement
 
     // Private Member Functions
 
-        //- The partition of the solve for the system's pattern and cell
-        //- centres (made on the master, the same on every rank)
+        //- part_ of the system's partition (or of one of its pattern)
         void partition(const beamSystem& system);
 
         //- solvedCells_, separator_ and separatorIndex_ of part_

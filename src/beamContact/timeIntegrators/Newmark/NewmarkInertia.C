@@ -30,16 +30,19 @@ void Foam::timeIntegrators::Newmark::addTo
         return;
     }
     const scalar dt = t - t0_;
-    // (a parallel run: the cells of this rank's beams, whose rows it
-    // assembles; the residuals are summed over the ranks after it)
+    // (a parallel run: the cells whose rows this rank assembles; the
+    // residuals are summed over the ranks after it)
     if (s_ < 1)
     {
         forAll(beams_, bi)
         {
             const beam& b = beams_[bi];
-            for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
+            for (label i = 0; i < b.nCells() && beams_.assembles(bi); ++i)
             {
-                addMidpoint(system, b, i, dt, jac);
+                if (beams_.ownsRow(b.start() + i))
+                {
+                    addMidpoint(system, b, i, dt, jac);
+                }
             }
         }
         return;
@@ -50,9 +53,13 @@ void Foam::timeIntegrators::Newmark::addTo
     forAll(beams_, bi)
     {
         const beam& b = beams_[bi];
-        for (label i = 0; i < b.nCells() && beams_.local(bi); ++i)
+        for (label i = 0; i < b.nCells() && beams_.assembles(bi); ++i)
         {
             const label c = b.start() + i;
+            if (!beams_.ownsRow(c))
+            {
+                continue;
+            }
             const vector Theta(increment(b, i));
             vector v, vDot, a, W, WDot, A;
             state(b, i, dt, Theta, v, vDot, a, W, WDot, A);

@@ -44,10 +44,7 @@ Foam::beamToBeamContact::beamToBeamContact
     stateRead_(false),
     timer_(),
     searchTime_(0),
-    enforcement_
-    (
-        beams.nCells(), labelRange(beams.offset(), beams.nLocalCells())
-    ),
+    enforcement_(beams.nCells()),
     trackedLine_(beams.nCells()),
     self_(beams, settings_),
     context_{beams_, settings_, curves_, self_, trackedLine_},

@@ -166,9 +166,10 @@ class beamToBeamContact
         //- Evaluate pair i (closest points from its last ones)
         void evaluatePair(const label i);
 
-        //- Does this rank add rows of the pair to the system (a parallel
-        //- run: the ranks of its two beams, each its own beam's rows)?
-        bool owned(const contactPair& p) const;
+        //- Does this rank add rows of pair i to the system (a parallel
+        //- run: the ranks that assemble the rows of its nodes' cells, each
+        //- its own rows)?
+        bool owned(const label i) const;
 
         //- Add the node forces of pair i to the system
         void addPair(const label i, beamSystem& system, const bool jac);

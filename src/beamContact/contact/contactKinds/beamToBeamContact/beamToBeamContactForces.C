@@ -84,8 +84,8 @@ void Foam::beamToBeamContact::addPair
     nodeMaps(i, map);
     for (label n = 0; n < nRows; ++n)
     {
-        // (the rows of this rank's beam: nodes of beam A, then of B)
-        if (beams_.local(n < k.a.size ? pairs_[i].beamA : pairs_[i].beamB))
+        // (the rows this rank assembles: nodes of beam A, then of B)
+        if (beams_.ownsRow(map[n].cell))
         {
             beam::addNodeLoad
             (
@@ -195,26 +195,37 @@ void Foam::beamToBeamContact::evaluate(const scalar)
 }
 
 
-bool Foam::beamToBeamContact::owned(const contactPair& p) const
+bool Foam::beamToBeamContact::owned(const label i) const
 {
-    // A rank of either beam: each adds the rows of its own beam's cells
+    // A rank of a row of its nodes: each adds the rows it assembles
     // (addPair)
-    return beams_.local(p.beamA) || beams_.local(p.beamB);
+    const trackedPair& p = pairs_[i];
+    const pointContact& k = p.kernel;
+    const label nRows = nForcedNodes(i);
+    for (label n = 0; n < nRows; ++n)
+    {
+        if (beams_.ownsRow(nodeCell(p, k, n)))
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 
 void Foam::beamToBeamContact::addTo(beamSystem& system, const bool jac)
 {
-    // A parallel run: the rows of a pair are added by the ranks of its
-    // beams (a pair across two ranks by both, each its own rows: a row is
-    // summed as in a serial run, in the order of the pairs); the others
-    // evaluate its forces only in evaluations of residuals (converged
-    // states: the output and the stored state read them) and add nothing
+    // A parallel run: the rows of a pair are added by the ranks that
+    // assemble the rows of its nodes (a pair across two ranks by both,
+    // each its own rows: a row is summed as in a serial run, in the order
+    // of the pairs); the others evaluate its forces only in evaluations
+    // of residuals (converged states: the output and the stored state
+    // read them) and add nothing
     forAll(pairs_, i)
     {
         if (pairs_[i].active && pairs_[i].valid)
         {
-            if (owned(pairs_[i]))
+            if (owned(i))
             {
                 addPair(i, system, jac);
             }

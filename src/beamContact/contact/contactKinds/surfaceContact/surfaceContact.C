@@ -45,10 +45,7 @@ Foam::surfaceContact::surfaceContact
     stored_(),
     time_(runTime.value()),
     shift_(),
-    enforcement_
-    (
-        beams.nCells(), labelRange(beams.offset(), beams.nLocalCells())
-    ),
+    enforcement_(beams.nCells()),
     forcesFile_(),
     timer_(),
     searchTime_(0),
@@ -272,14 +269,15 @@ void Foam::surfaceContact::evaluate(const scalar t)
 
 void Foam::surfaceContact::addTo(beamSystem& system, const bool jac)
 {
-    // (a parallel run: the pairs of this rank's beams)
+    // (a parallel run: the pairs of the cells whose rows this rank
+    // assembles)
     for (const pair& p : pairs_)
     {
-        if (!p.active || !p.valid || !beams_.local(p.beam))
+        const label c = beams_[p.beam].start() + p.cell;
+        if (!p.active || !p.valid || !beams_.ownsRow(c))
         {
             continue;
         }
-        const label c = beams_[p.beam].start() + p.cell;
         system.addResidual(c, p.F, Zero);
         if (jac)
         {
