@@ -233,6 +233,37 @@ public:
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::rowPartition::bisect
+(
+    const UList<point>& centres,
+    const List<labelPair>& edges,
+    const label nParts,
+    labelList& rank,
+    boolList& separator
+)
+{
+    const label nCells = rank.size();
+    rank = -1;
+    separator.setSize(nCells);
+    separator = false;
+    labelList weight(nCells, 1);
+    for (const labelPair& e : edges)
+    {
+        ++weight[e.first()];
+        ++weight[e.second()];
+    }
+    const UList<point>& c =
+        centres.size() == nCells ? centres : UList<point>();
+    bisection(c, weight, rank, separator).split
+    (
+        identity(nCells),
+        edges,
+        0,
+        nParts
+    );
+}
+
+
 void Foam::rowPartition::update
 (
     const beamSystem& system,
@@ -277,21 +308,7 @@ void Foam::rowPartition::update
         {
             edges[e] = labelPair(label(keys[e]/N), label(keys[e]%N));
         }
-        const UList<point>& c =
-            centres.size() == nCells ? centres : UList<point>();
-        labelList weight(nCells, 1);
-        for (const labelPair& e : edges)
-        {
-            ++weight[e.first()];
-            ++weight[e.second()];
-        }
-        bisection(c, weight, rank_, separator_).split
-        (
-            identity(nCells),
-            edges,
-            0,
-            Pstream::nProcs()
-        );
+        bisect(centres, edges, Pstream::nProcs(), rank_, separator_);
     }
     Pstream::scatter(rank_);
     Pstream::scatter(separator_);

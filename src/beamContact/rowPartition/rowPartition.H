@@ -74,6 +74,19 @@ public:
 
     // Member Functions
 
+        //- The bisection itself (no communication): the cells (rank's
+        //- size) with their edges (a < b, each once) and centres (empty:
+        //- the cell number is the coordinate) into nParts parts: the part
+        //- (rank) of each cell and the separator cells
+        static void bisect
+        (
+            const UList<point>& centres,
+            const List<labelPair>& edges,
+            const label nParts,
+            labelList& rank,
+            boolList& separator
+        );
+
         //- Partition the cells of the system for the ranks of the run by
         //- their centres (empty: the cell number is the coordinate) and
         //- the system's pattern; in a serial run every cell is rank 0's
