@@ -225,8 +225,10 @@ for k, (c, what) in enumerate(((par, ""), (schurPar,
 
 # The parallel tutorial (the 20 x 20 net), to t = 0.1 (its first row of
 # contacts from t = 0.07)
+# (the gathered blockLU: the tutorial's schurComplement is the run below)
 serial, par = run_case("tutorial net20x20", "parallel/net20x20", "net20x20",
                        [2], "0.1", [("system/controlDict", "endTime", "0.1")],
+                       edit=lambda c: pc.use_solver(c, "blockLU"),
                        schur=False)
 # ... with schurComplement, but for the residuals of the Newton solves that
 # diverge where the contacts come on (t = 0.0941 and 0.0926, cut back; the
