@@ -187,7 +187,7 @@ Foam::beam::beam
     setReference();
 
     // Faces of the reference state (for the sections before any solve)
-    evaluateFaces(nullptr, false);
+    evaluateFaces(nullptr, false, UList<bool>());
 }
 
 
@@ -258,7 +258,7 @@ void Foam::beam::evaluate
     updateEnd(1, t, tPrescribed);
     if (faces)
     {
-        evaluateFaces(nullptr, false);
+        evaluateFaces(nullptr, false, UList<bool>());
     }
 }
 

@@ -217,13 +217,11 @@ private:
         );
 
         //- Evaluate the faces of the current state and, given a system,
-        //- add their contributions to it: to the rows of ownRows (empty:
-        //- all), with jac only the faces of those rows
+        //- add them to the rows of ownRows (empty: all; with jac only the
+        //- faces of those rows)
         void evaluateFaces
         (
-            beamSystem* system,
-            const bool jac,
-            const UList<bool>& ownRows = UList<bool>()
+            beamSystem* system, const bool jac, const UList<bool>& ownRows
         );
 
         //- The rigid-body motions of the reference configuration that
@@ -231,13 +229,11 @@ private:
         //- (empty: the beam is held)
         stringList freeMotions() const;
 
-        //- Add the contributions of face fi to the residual/Jacobian (the
-        //- rows of ownRows; empty: both)
+        //- Add face fi to the residual/Jacobian rows of ownRows (empty:
+        //- both)
         void addFace
         (
-            const label fi,
-            beamSystem& system,
-            const bool jac,
+            const label fi, beamSystem& system, const bool jac,
             const UList<bool>& ownRows
         ) const;
 
