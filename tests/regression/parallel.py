@@ -33,8 +33,8 @@ beamContactFoam -parallel) against the serial run of the same case:
 - net5x5: reconstructPar gives W, Theta and the points of the serial run
   (1e-10 of the largest value); a restart of the decomposed run from
   t = 0.5 reproduces the straight parallel run at t = 1 (beamState
-  within 1e-8, the issue's tolerance) ; foamToVTK runs on the
-  reconstructed case.
+  within 1e-8, the issue's tolerance), also with schurComplement;
+  foamToVTK runs on the reconstructed case.
 - The critical-point check (stopAtCriticalPoints, eigenvalue estimates by
   solveAgain) on two round beams shortened past buckling, one per rank,
   gathered and schurComplement: the same stop, the same residuals within
@@ -117,6 +117,18 @@ d = state_difference(state(par + "/processor1", "1"),
                      state(restart + "/processor1", "1"))
 check(d <= 1e-8, "net5x5: restart of the decomposed run from t = 0.5 ="
       " straight parallel run at t = 1 within %.1e (<= 1e-8)" % d)
+
+# ... with schurComplement, whose partition at the restart has no pattern
+# of a step before to go by (the straight run's had one)
+schur5 = os.path.join(bc.RUN, "parallel_net5x5_schur2")
+restart = pc.restart_case(schur5, "parallel_net5x5_schur_restart", "0.5")
+bc.run_parallel(restart, 2, log="log.restart", mesh=False)
+d = max(state_difference(state(schur5 + "/processor%d" % p, "1"),
+                         state(restart + "/processor%d" % p, "1"))
+        for p in (0, 1))
+check(d <= 1e-8, "net5x5, schurComplement: restart of the decomposed run"
+      " from t = 0.5 = straight parallel run at t = 1 within %.1e (<= 1e-8)"
+      % d)
 
 # Line contact, one beam per rank
 run_case("twistTwoBeams8pi", "lineContact/twistTwoBeams8pi", "twist8pi",

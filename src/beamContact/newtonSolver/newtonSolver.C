@@ -75,7 +75,8 @@ Foam::newtonSolver::newtonSolver
     floor_(GREAT),
     timer_(),
     assemblyTime_(0),
-    solveTime_(0)
+    solveTime_(0),
+    partitionTime_(0)
 {
     // The options of the linear solver chosen: <linearSolver>Coeffs
     wordList keywords
@@ -201,8 +202,12 @@ void Foam::newtonSolver::start
                 centres[c++] = b.r0()[i] + b.w()[i];
             }
         }
+        timer_.timeIncrement();
         partition_.update(system_, centres);
         system_.setPartition(partition_.rank(), partition_.separator());
+        const scalar dt = timer_.timeIncrement();
+        partitionTime_ += dt;
+        solveTime_ += dt;
     }
     iterations_ = 0;
     startSign_ = 0;

@@ -174,9 +174,12 @@ class newtonSolver
         scalar floor_;
 
         //- Wall-clock seconds spent in assembly and in the linear solver
+        //- (with the partition of the rows, a parallel run's), and in the
+        //- partition
         clockTime timer_;
         scalar assemblyTime_;
         scalar solveTime_;
+        scalar partitionTime_;
 
 
     // Private Member Functions
@@ -321,10 +324,11 @@ public:
         }
 
         //- Wall-clock seconds of the linear solver's communication between
-        //- ranks (a parallel run; part of solveTime)
+        //- ranks and of the partition of the rows (its gather, bisection
+        //- and scatter; a parallel run; part of solveTime)
         scalar communicationTime() const
         {
-            return linearSolver_->communicationTime();
+            return linearSolver_->communicationTime() + partitionTime_;
         }
 };
 

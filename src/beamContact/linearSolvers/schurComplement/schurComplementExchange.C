@@ -122,7 +122,6 @@ void Foam::beamLinearSolvers::schurComplement::exchange
         slots_[me].clear();
         newPositions = true;
     }
-    pack(me);
     if (Pstream::parRun())
     {
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
@@ -252,11 +251,16 @@ void Foam::beamLinearSolvers::schurComplement::exchange
                 slot[k] = label(&b - local.blocks().cdata());
             }
         }
+        // (this rank's own blocks straight from the system)
         UList<beamSystem::block>& B = local.blocks();
         const scalar* v = values[p].cdata();
-        for (const label k : slot)
+        forAll(slot, k)
         {
-            scalar* x = &B[k].nw.xx();
+            if (p == me)
+            {
+                v = &blocks[toRank[me][k]].nw.xx();
+            }
+            scalar* x = &B[slot[k]].nw.xx();
             for (int j = 0; j < 36; ++j)
             {
                 x[j] += v[j];
