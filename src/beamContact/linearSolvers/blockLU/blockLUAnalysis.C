@@ -27,6 +27,7 @@ Description
 #include <type_traits>
 
 #include <suitesparse/amd.h>
+#include <suitesparse/camd.h>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -74,9 +75,10 @@ Foam::labelList approximateMinimumDegree
 }
 
 
-//- The interior cells (not marked) in the approximate-minimum-degree order
-//- of the graph between them, then the interface cells (marked) in
-//- ascending order
+//- The interior cells (not marked) in the constrained approximate-minimum-
+//- degree order of the whole graph (SuiteSparse CAMD: the interior's order
+//- minimises the fill that its elimination leaves in the interface rows
+//- too), then the interface cells (marked) ascending
 Foam::labelList interiorFirstOrder
 (
     const Foam::labelList& start,
@@ -86,47 +88,45 @@ Foam::labelList interiorFirstOrder
 {
     using namespace Foam;
     const label n = start.size() - 1;
-    labelList interior(n, -1);
-    labelList cellOfInterior(n);
-    label nInterior = 0;
-    for (label c = 0; c < n; ++c)
+    labelList order(n);
+    labelList constraint(n);
+    forAll(constraint, c)
     {
-        if (!isInterface[c])
-        {
-            cellOfInterior[nInterior] = c;
-            interior[c] = nInterior++;
-        }
+        constraint[c] = isInterface[c] ? 1 : 0;
     }
-    labelList subStart(nInterior + 1, 0);
-    DynamicList<label> subIndex(index.size());
-    for (label i = 0; i < nInterior; ++i)
+    if (index.empty())
     {
-        const label c = cellOfInterior[i];
-        for (label a = start[c]; a < start[c + 1]; ++a)
+        // No edges: the interior, then the interface, each ascending (and
+        // camd_order rejects the null pointer of an empty list)
+        label next = 0;
+        for (const label set : {0, 1})
         {
-            if (interior[index[a]] != -1)
+            forAll(constraint, c)
             {
-                subIndex.append(interior[index[a]]);
+                if (constraint[c] == set)
+                {
+                    order[next++] = c;
+                }
             }
         }
-        subStart[i + 1] = subIndex.size();
+        return order;
     }
-    const labelList subOrder =
-        approximateMinimumDegree(subStart, labelList(std::move(subIndex)));
-
-    labelList order(n);
-    forAll(subOrder, i)
+    const int status = camd_order
+    (
+        n, start.cdata(), index.cdata(), order.data(), nullptr, nullptr,
+        constraint.cdata()
+    );
+    if (status != CAMD_OK)
     {
-        order[i] = cellOfInterior[subOrder[i]];
+        FatalErrorInFunction
+            << "SuiteSparse camd_order failed with status " << status
+            << " on a graph of " << n << " cells" << exit(FatalError);
     }
-    label next = nInterior;
-    for (label c = 0; c < n; ++c)
-    {
-        if (isInterface[c])
-        {
-            order[next++] = c;
-        }
-    }
+    // The interface cells (not eliminated) ascending: the same cells, the
+    // same order of the Schur complement's rows
+    const label nInterior =
+        std::count(constraint.begin(), constraint.end(), 0);
+    std::sort(order.begin() + nInterior, order.end());
     return order;
 }
 
