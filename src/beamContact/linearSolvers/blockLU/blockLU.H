@@ -28,9 +28,10 @@ Description
     false only if that fails too.
 
     Partial factorisation (setInterface(), for schurComplement): the cells
-    marked interface are ordered last, the others (interior) by AMD on
-    their own graph, and only the interior rows are eliminated: the
-    trailing rows then hold the Schur complement
+    marked interface are ordered last (ascending), the others (interior)
+    by constrained AMD (SuiteSparse CAMD) on the whole graph with the
+    interface as its last set, and only the interior rows are eliminated:
+    the trailing rows then hold the Schur complement
     S = A_GG - A_GI A_II^-1 A_IG in the fill pattern (schurBlocks()), and
     forwardSubstitute() / backSubstitute() reduce a right-hand side to the
     interface and recover the interior from the interface solution. There
