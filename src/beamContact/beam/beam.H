@@ -258,6 +258,9 @@ public:
             //- be a converged Newton state)
             inline bool endsConverged() const;
 
+            //- Is face fi next to a row of ownRows (empty: every row)?
+            inline bool ownsFace(const label fi, const UList<bool>&) const;
+
             inline const word& name() const;
 
             inline label start() const;

@@ -122,17 +122,12 @@ void Foam::beam::evaluateFaces
 
     forAll(faces_, fi)
     {
-        const bool first = (fi == 0);
-        const bool last = (fi == nCells_);
-        if
-        (
-            jac && !ownRows.empty()
-         && !(!first && ownRows[start_ + fi - 1])
-         && !(!last && ownRows[start_ + fi])
-        )
+        if (jac && !ownsFace(fi, ownRows))
         {
             continue;
         }
+        const bool first = (fi == 0);
+        const bool last = (fi == nCells_);
 
         const vector rL = first ? end_[0].r : r0_[fi - 1] + w_[fi - 1];
         const vector rR = last ? end_[1].r : r0_[fi] + w_[fi];

@@ -18,6 +18,19 @@ inline bool Foam::beam::endsConverged() const
 }
 
 
+inline bool Foam::beam::ownsFace
+(
+    const label fi,
+    const UList<bool>& ownRows
+) const
+{
+    return
+        ownRows.empty()
+     || (fi > 0 && ownRows[start_ + fi - 1])
+     || (fi < nCells_ && ownRows[start_ + fi]);
+}
+
+
 inline const Foam::word& Foam::beam::name() const
 {
     return name_;

@@ -34,7 +34,8 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     ownRows_(),
     assembles_(),
     assemblesAll_(),
-    rowsOfBeams_(true)
+    rowsOfBeams_(true),
+    rowsVersion_(0)
 {
     if (nSides_ < 3 || nSides_ > 1000)
     {

@@ -94,8 +94,10 @@ class beamCollection
         boolList assembles_;
         boolList assemblesAll_;
 
-        //- Are they the rows of this rank's beams (no partition)?
+        //- Are they the rows of this rank's beams (no partition)? The
+        //- version of the partition they are of
         bool rowsOfBeams_;
+        label rowsVersion_;
 
 
     // Private Member Functions
@@ -135,8 +137,8 @@ public:
         //- A parallel run: the rows this rank assembles, those of the cells
         //- whose rank is its own (rowPartition; empty: the rows of its
         //- beams). Each row is assembled on one rank, whole, in the serial
-        //- order (beamCollectionRows.C)
-        void setRowRanks(const labelUList& rank);
+        //- order (beamCollectionRows.C). Kept while the version holds
+        void setRowRanks(const labelUList& rank, const label version);
 
         //- Does this rank assemble the row of cell c?
         bool ownsRow(const label c) const

@@ -23,6 +23,7 @@ Description
 void Foam::beamCollection::setRowsOfBeams()
 {
     rowsOfBeams_ = true;
+    rowsVersion_ = 0;
     ownRows_.setSize(nCells_);
     forAll(*this, bi)
     {
@@ -36,7 +37,11 @@ void Foam::beamCollection::setRowsOfBeams()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::beamCollection::setRowRanks(const labelUList& rank)
+void Foam::beamCollection::setRowRanks
+(
+    const labelUList& rank,
+    const label version
+)
 {
     if (rank.empty())
     {
@@ -46,7 +51,12 @@ void Foam::beamCollection::setRowRanks(const labelUList& rank)
         }
         return;
     }
+    if (!rowsOfBeams_ && version == rowsVersion_)
+    {
+        return;
+    }
     rowsOfBeams_ = false;
+    rowsVersion_ = version;
     const label me = Pstream::myProcNo();
     forAll(*this, bi)
     {

@@ -77,7 +77,7 @@ void Foam::beamModel::assemble
 
     // A parallel run: the rows of the system's partition (those of this
     // rank's beams if it has none)
-    beams_.setRowRanks(system.rowRanks());
+    beams_.setRowRanks(system.rowRanks(), system.partitionVersion());
     forAll(beams_, bi)
     {
         beam& b = beams_[bi];
@@ -133,12 +133,7 @@ void Foam::beamModel::assemble
         forAll(b.faces(), fi)
         {
             const beamFace& f = b.faces()[fi];
-            if
-            (
-                all
-             || (fi > 0 && beams_.ownsRow(b.start() + fi - 1))
-             || (fi < b.nCells() && beams_.ownsRow(b.start() + fi))
-            )
+            if (all || b.ownsFace(fi, beams_.ownRows()))
             {
                 maxima[0] = max(maxima[0], max(mag(f.n), mag(f.m)/Lmax));
             }

@@ -68,6 +68,7 @@ Foam::beamSystem::beamSystem(const label nCells)
     received_(),
     rowRanks_(),
     separator_(),
+    partitionVersion_(0),
     patternVersion_(++versions_),
     epoch_(++versions_)
 {}

@@ -95,6 +95,10 @@ private:
         labelList rowRanks_;
         boolList separator_;
 
+        //- Version of the partition (unique across systems, like the
+        //- pattern's; 0: none)
+        label partitionVersion_;
+
         //- Pattern version: a new one from versions_ at every change
         label patternVersion_;
 
@@ -146,6 +150,12 @@ public:
         {
             rowRanks_ = rowRanks;
             separator_ = separator;
+            partitionVersion_ = ++versions_;
+        }
+
+        label partitionVersion() const
+        {
+            return partitionVersion_;
         }
 
         //- The rank that assembles each cell's row (empty if not set)

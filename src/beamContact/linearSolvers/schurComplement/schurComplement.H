@@ -216,6 +216,10 @@ class schurComplement
         //- solvedCells_, separator_ and separatorIndex_ of part_
         void setParts();
 
+        //- localCells_, localIndex_ and the separator marks of the
+        //- positions received (a new local_ if the cells changed)
+        void setLocalCells(const label nCells);
+
         //- Send every block to the rank whose interior it touches; fill
         //- local_ and the separator marks (schurComplementExchange.C)
         void exchange(const beamSystem& system);

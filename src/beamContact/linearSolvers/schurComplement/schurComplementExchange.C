@@ -49,6 +49,63 @@ void addBlock
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::beamLinearSolvers::schurComplement::setLocalCells
+(
+    const label nCells
+)
+{
+    // Its interior and the separator cells of its blocks, ascending
+    const label me = Pstream::myProcNo();
+    localIndex_.setSize(nCells);
+    localIndex_ = -1;
+    for (const label c : solvedCells_[me])
+    {
+        if (part_[c] == me)
+        {
+            localIndex_[c] = 0;
+        }
+    }
+    for (const List<labelPair>& Pp : received_)
+    {
+        for (const labelPair& p : Pp)
+        {
+            localIndex_[p.first()] = 0;
+            localIndex_[p.second()] = 0;
+        }
+    }
+    label n = 0;
+    forAll(localIndex_, c)
+    {
+        if (localIndex_[c] >= 0)
+        {
+            localIndex_[c] = n++;
+        }
+    }
+    labelList cells(n);
+    forAll(localIndex_, c)
+    {
+        if (localIndex_[c] >= 0)
+        {
+            cells[localIndex_[c]] = c;
+        }
+    }
+    if (!local_.valid() || cells != localCells_)
+    {
+        localCells_.transfer(cells);
+        local_.reset(new beamSystem(n));
+        for (labelList& s : slots_)
+        {
+            s.clear();
+        }
+    }
+    isInterface_.setSize(n);
+    forAll(localCells_, l)
+    {
+        isInterface_[l] = part_[localCells_[l]] < 0;
+    }
+}
+
+
 void Foam::beamLinearSolvers::schurComplement::exchange
 (
     const beamSystem& system
@@ -177,57 +234,10 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     }
     sentFor_[me] = version;
 
-    // The cells of this rank's system: its interior and the separator
-    // cells of its blocks, ascending
+    // The cells of this rank's system
     if (newPositions || !local_.valid())
     {
-        localIndex_.setSize(system.nCells());
-        localIndex_ = -1;
-        for (const label c : solvedCells_[me])
-        {
-            if (part_[c] == me)
-            {
-                localIndex_[c] = 0;
-            }
-        }
-        for (const List<labelPair>& Pp : received_)
-        {
-            for (const labelPair& p : Pp)
-            {
-                localIndex_[p.first()] = 0;
-                localIndex_[p.second()] = 0;
-            }
-        }
-        label n = 0;
-        forAll(localIndex_, c)
-        {
-            if (localIndex_[c] >= 0)
-            {
-                localIndex_[c] = n++;
-            }
-        }
-        labelList cells(n);
-        forAll(localIndex_, c)
-        {
-            if (localIndex_[c] >= 0)
-            {
-                cells[localIndex_[c]] = c;
-            }
-        }
-        if (!local_.valid() || cells != localCells_)
-        {
-            localCells_.transfer(cells);
-            local_.reset(new beamSystem(n));
-            for (labelList& s : slots_)
-            {
-                s.clear();
-            }
-        }
-        isInterface_.setSize(n);
-        forAll(localCells_, l)
-        {
-            isInterface_[l] = part_[localCells_[l]] < 0;
-        }
+        setLocalCells(system.nCells());
     }
 
     // The blocks into it: the slot of each received block found once per
