@@ -272,7 +272,8 @@ void Foam::loadStepControl::printTimes() const
     Info<< ", linear solver " << newton_.solveTime() << " s";
     if (Pstream::parRun())
     {
-        Info<< " (communication " << newton_.communicationTime() << " s)";
+        Info<< " (communication " << newton_.communicationTime() << " s, "
+            << newton_.nPartitions() << " bisections of the rows)";
     }
     Info<< ", output " << outputTime_ << " s, total "
         << wallClock_.elapsedTime() << " s" << nl;

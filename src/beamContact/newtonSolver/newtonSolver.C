@@ -203,8 +203,10 @@ void Foam::newtonSolver::start
             }
         }
         timer_.timeIncrement();
-        partition_.update(system_, centres);
-        system_.setPartition(partition_.rank(), partition_.separator());
+        if (partition_.update(system_, centres))
+        {
+            system_.setPartition(partition_.rank(), partition_.separator());
+        }
         const scalar dt = timer_.timeIncrement();
         partitionTime_ += dt;
         solveTime_ += dt;

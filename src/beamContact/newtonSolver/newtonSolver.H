@@ -330,6 +330,13 @@ public:
         {
             return linearSolver_->communicationTime() + partitionTime_;
         }
+
+        //- The bisections of the rows made (parallel run: at the steps
+        //- where the last partition no longer held)
+        label nPartitions() const
+        {
+            return partition_.nBisections();
+        }
 };
 
 

@@ -31,6 +31,10 @@ using Foam::labelPair;
 //- cells of a beam without contact)
 const label blockCost = 12;
 
+//- The growth of the parts' imbalance (largest weight over the mean) since
+//- the bisection up to which a partition is kept
+const Foam::scalar imbalanceDrift = 0.05;
+
 //- Recursive bisection of cells into the parts [p0, p1), each cut with
 //- its separator (part -1)
 class bisection
@@ -264,21 +268,77 @@ void Foam::rowPartition::bisect
 }
 
 
-void Foam::rowPartition::update
+Foam::scalar Foam::rowPartition::imbalance(const UList<scalar>& weights)
+{
+    scalar W = 0;
+    scalar Wmax = 0;
+    for (const scalar w : weights)
+    {
+        W += w;
+        Wmax = max(Wmax, w);
+    }
+    return W > 0 ? Wmax*weights.size()/W : 1;
+}
+
+
+bool Foam::rowPartition::holds(const beamSystem& system) const
+{
+    if (rank_.size() != system.nCells() || rank_.empty())
+    {
+        return false;
+    }
+
+    // This rank's rows: their weight (1 + the blocks of each) and the
+    // blocks that join two parts with neither end a separator cell
+    const label me = Pstream::myProcNo();
+    List<scalar> sums(Pstream::nProcs() + 1, Zero);
+    for (const label r : rank_)
+    {
+        sums[me] += r == me;
+    }
+    for (const labelPair& p : system.positions())
+    {
+        const label a = p.first();
+        const label b = p.second();
+        if (a != b && rank_[a] == me)
+        {
+            sums[me] += 1;
+            if (rank_[b] != me && !separator_[a] && !separator_[b])
+            {
+                sums.last() += 1;
+            }
+        }
+    }
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    return
+        sums.last() == 0
+     && imbalance(SubList<scalar>(sums, Pstream::nProcs()))
+     <= imbalance_ + imbalanceDrift;
+}
+
+
+bool Foam::rowPartition::update
 (
     const beamSystem& system,
     const UList<point>& centres
 )
 {
+    if (Pstream::parRun() && holds(system))
+    {
+        return false;
+    }
     const label nCells = system.nCells();
     rank_.setSize(nCells);
     rank_ = 0;
     separator_.setSize(nCells);
     separator_ = false;
+    imbalance_ = 1;
     if (!Pstream::parRun())
     {
-        return;
+        return true;
     }
+    ++nBisections_;
 
     // The pattern of every rank on the master
     List<List<labelPair>> positions(Pstream::nProcs());
@@ -309,9 +369,24 @@ void Foam::rowPartition::update
             edges[e] = labelPair(label(keys[e]/N), label(keys[e]%N));
         }
         bisect(centres, edges, Pstream::nProcs(), rank_, separator_);
+
+        // The parts' weights, as holds() measures them
+        List<scalar> weights(Pstream::nProcs(), Zero);
+        for (const label r : rank_)
+        {
+            weights[r] += 1;
+        }
+        for (const labelPair& e : edges)
+        {
+            weights[rank_[e.first()]] += 1;
+            weights[rank_[e.second()]] += 1;
+        }
+        imbalance_ = imbalance(weights);
     }
     Pstream::scatter(rank_);
     Pstream::scatter(separator_);
+    Pstream::scatter(imbalance_);
+    return true;
 }
 
 

@@ -27,7 +27,12 @@ Description
     least, along the axis where that is least;
     the greedy vertex cover of the crossing blocks (the cell that more of
     them share first) is the separator, its cells assembled by the first
-    rank of their side. On a woven net, whose every contact joins a beam of
+    rank of their side. A partition is kept while it holds: while no block
+    of the pattern joins two parts with neither end in the separator (a
+    contact new in the step makes its cells separator cells for the step,
+    in the linear solver) and the parts' imbalance (the largest weight
+    over the mean) has grown by no more than 0.05 since the bisection;
+    that test is one sum over the ranks. On a woven net, whose every contact joins a beam of
     one direction to one of the other, a cut between two beams of one
     direction crosses only the beams of the other, one cell each. The same
     partition on every rank (made on the master, scattered).
@@ -63,6 +68,23 @@ class rowPartition
         //- Per cell: is it a separator cell?
         boolList separator_;
 
+        //- The parts' imbalance at the bisection (largest weight over the
+        //- mean)
+        scalar imbalance_ = 1;
+
+        //- The bisections made
+        label nBisections_ = 0;
+
+
+    // Private Member Functions
+
+        //- The largest of the weights over their mean
+        static scalar imbalance(const UList<scalar>& weights);
+
+        //- Does the partition hold for the system's pattern (the same
+        //- answer on every rank)?
+        bool holds(const beamSystem& system) const;
+
 
 public:
 
@@ -89,8 +111,9 @@ public:
 
         //- Partition the cells of the system for the ranks of the run by
         //- their centres (empty: the cell number is the coordinate) and
-        //- the system's pattern; in a serial run every cell is rank 0's
-        void update(const beamSystem& system, const UList<point>& centres);
+        //- the system's pattern, unless the partition holds; in a serial
+        //- run every cell is rank 0's. Is it a new partition?
+        bool update(const beamSystem& system, const UList<point>& centres);
 
         const labelList& rank() const
         {
@@ -100,6 +123,12 @@ public:
         const boolList& separator() const
         {
             return separator_;
+        }
+
+        //- The bisections made (in a parallel run)
+        label nBisections() const
+        {
+            return nBisections_;
         }
 };
 
