@@ -20,7 +20,8 @@ Description
     0.001..0.02, group = beam, in beam order or shuffled, with contiguous
     or scattered group labels), one set of 10^4 boxes, and boxes that
     touch exactly: at a face, an edge, a corner, a point on a face, on a
-    lattice of 1/8; and a gap of one ulp. Degenerate sets:
+    lattice of 1/8; and a gap of one ulp. The search split into parts
+    (the ranks of a parallel run). Degenerate sets:
     testContactSearchDegenerate.C; helpers: contactSearchTestTools.H.
 
     Checked for each: every pair (i, j) has 0 <= i < j < N, no pair is
@@ -68,6 +69,52 @@ TEST_CASE("contact search on random crossing beams", "[contactSearch]")
     randomBeams(rnd, 400, boxes, group);
     shuffleBoxes(rnd, boxes, group);
     checkPairs("400 beams", boxes, group);
+}
+
+
+TEST_CASE("contact search in parts", "[contactSearch]")
+{
+    // Parts 0 ... n-1 of n: their pairs, in the order of the parts, are
+    // those of the whole search in its order (a parallel run's ranks each
+    // search their part and gather the pairs found in rank order), and
+    // every part with boxes in it has pairs
+    Random rnd(4321);
+    for (label trial = 0; trial < 30; ++trial)
+    {
+        DynamicList<boundBox> boxes;
+        DynamicList<label> group;
+        randomBeams(rnd, rnd.position<label>(2, 30), boxes, group);
+        if (trial % 2)
+        {
+            shuffleBoxes(rnd, boxes, group);
+        }
+        DynamicList<labelPair> whole;
+        contactSearch::overlappingPairs(boxes, group, whole);
+        for (const label nParts : {2, 3, 7})
+        {
+            DynamicList<labelPair> joined, part;
+            label nonEmpty = 0;
+            for (label k = 0; k < nParts; ++k)
+            {
+                contactSearch::overlappingPairs
+                (
+                    boxes, group, part, k, nParts
+                );
+                joined.append(part);
+                nonEmpty += !part.empty();
+            }
+            INFO
+            (
+                "trial " << trial << ", " << nParts << " parts: "
+             << whole.size() << " pairs, " << joined.size() << " joined"
+            );
+            CHECK(joined == whole);
+            if (whole.size() > 100*nParts)
+            {
+                CHECK(nonEmpty == nParts);
+            }
+        }
+    }
 }
 
 

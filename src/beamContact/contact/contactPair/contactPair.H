@@ -87,6 +87,61 @@ struct contactPair
             s, u, D, vector::zero
         };
     }
+
+    //- The number of scalars of a pair as a message (pack, unpack)
+    static constexpr label nScalars = 20;
+
+    //- Write into p[0, nScalars) (labels and flags exactly)
+    void pack(scalar* p) const
+    {
+        const auto put = [&p](const vector& v)
+        {
+            *p++ = v.x();
+            *p++ = v.y();
+            *p++ = v.z();
+        };
+        *p++ = kind;
+        *p++ = beamA;
+        *p++ = beamB;
+        *p++ = s;
+        *p++ = u;
+        put(normal);
+        *p++ = lambda;
+        *p++ = active;
+        *p++ = valid;
+        *p++ = switched;
+        *p++ = s0;
+        *p++ = u0;
+        put(D0);
+        put(ft0);
+    }
+
+    //- The pair packed at p
+    static contactPair unpack(const scalar* p)
+    {
+        const auto get = [&p]()
+        {
+            const vector v(p[0], p[1], p[2]);
+            p += 3;
+            return v;
+        };
+        contactPair c;
+        c.kind = label(*p++);
+        c.beamA = label(*p++);
+        c.beamB = label(*p++);
+        c.s = *p++;
+        c.u = *p++;
+        c.normal = get();
+        c.lambda = *p++;
+        c.active = *p++ != 0;
+        c.valid = *p++ != 0;
+        c.switched = *p++ != 0;
+        c.s0 = *p++;
+        c.u0 = *p++;
+        c.D0 = get();
+        c.ft0 = get();
+        return c;
+    }
 };
 
 

@@ -69,7 +69,9 @@ void Foam::contactSearch::overlappingPairs
 (
     const UList<boundBox>& boxes,
     const labelUList& group,
-    DynamicList<labelPair>& pairs
+    DynamicList<labelPair>& pairs,
+    const label part,
+    const label nParts
 )
 {
     pairs.clear();
@@ -92,15 +94,53 @@ void Foam::contactSearch::overlappingPairs
         max(meanExtent, max(cmptMax(all.span()), VSMALL)/(1 << 20));
     const point& origin = all.min();
 
+    // The first grid coordinates of this part, [x0, x1): the part's share
+    // of the entries ordered by their first coordinate
+    label x0 = labelMin;
+    label x1 = labelMax;
+    if (nParts > 1)
+    {
+        std::vector<label> xs;
+        xs.reserve(8*boxes.size());
+        forAll(boxes, i)
+        {
+            const FixedList<label, 3> lo =
+                gridCell(boxes[i].min(), origin, spacing);
+            const FixedList<label, 3> hi =
+                gridCell(boxes[i].max(), origin, spacing);
+            const label n = (hi[1] - lo[1] + 1)*(hi[2] - lo[2] + 1);
+            for (label x = lo[0]; x <= hi[0]; ++x)
+            {
+                xs.insert(xs.end(), n, x);
+            }
+        }
+        const auto nth = [&xs, nParts](const label k)
+        {
+            const std::size_t at = (xs.size()*k)/nParts;
+            std::nth_element(xs.begin(), xs.begin() + at, xs.end());
+            return xs[at];
+        };
+        if (part > 0)
+        {
+            x0 = nth(part);
+        }
+        if (part < nParts - 1)
+        {
+            x1 = nth(part + 1);
+        }
+    }
+
     // (grid cell, box) entries
     std::vector<std::pair<std::uint64_t, label>> entries;
     entries.reserve(8*boxes.size());
     forAll(boxes, i)
     {
-        const FixedList<label, 3> lo =
+        FixedList<label, 3> lo =
             gridCell(boxes[i].min(), origin, spacing);
-        const FixedList<label, 3> hi =
+        FixedList<label, 3> hi =
             gridCell(boxes[i].max(), origin, spacing);
+        lo[0] = max(lo[0], x0);
+        hi[0] = min(hi[0], x1 - 1);
         FixedList<label, 3> c;
         for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
         {

@@ -25,6 +25,11 @@ Description
     size the cost is O(n log n) for the sort and O(n) otherwise, against
     O(n^2) for a test of all pairs.
 
+    Split into parts (the ranks of a parallel run): part k of n takes the
+    grid cells of the k-th n-th of the entries ordered by their first grid
+    coordinate (whole columns of the grid), so that the parts' pairs, in
+    the order of the parts, are those of the whole search in its order.
+
 SourceFiles
     contactSearch.C
 
@@ -55,12 +60,15 @@ public:
 
         //- Pairs (i, j) with i < j of overlapping boxes (closed intervals in
         //- all three directions) whose group labels differ; each pair
-        //- once, in no particular order
+        //- once, in the order of their grid cells; of the grid cells of
+        //- part part of nParts only
         static void overlappingPairs
         (
             const UList<boundBox>& boxes,
             const labelUList& group,
-            DynamicList<labelPair>& pairs
+            DynamicList<labelPair>& pairs,
+            const label part = 0,
+            const label nParts = 1
         );
 };
 

@@ -13,6 +13,9 @@ License
 #include "beamToBeamContact.H"
 #include "contactSearch.H"
 #include "StringStream.H"
+#include "PstreamBuffers.H"
+#include "UIPstream.H"
+#include "UOPstream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -116,8 +119,17 @@ void Foam::beamToBeamContact::search(DynamicList<contactPair>& found) const
             segmentOf.append(k);
         }
     }
+    // (a parallel run: each rank the grid cells of its share, the pairs
+    // found gathered in the ranks' order, which is the serial order)
     DynamicList<labelPair> candidates;
-    contactSearch::overlappingPairs(boxes, group, candidates);
+    contactSearch::overlappingPairs
+    (
+        boxes,
+        group,
+        candidates,
+        Pstream::parRun() ? Pstream::myProcNo() : 0,
+        Pstream::parRun() ? Pstream::nProcs() : 1
+    );
 
     // Narrow phase: the kinds' (pointToPoint, lineToLine), of one beam
     // beyond the exclusion only
@@ -148,7 +160,57 @@ void Foam::beamToBeamContact::search(DynamicList<contactPair>& found) const
             K.search(beamOf[i], segmentOf[i], beamOf[j], segmentOf[j], found);
         }
     }
+    if (Pstream::parRun())
+    {
+        gatherFound(found);
+    }
     searchTime_ += timer_.timeIncrement();
+}
+
+
+void Foam::beamToBeamContact::gatherFound
+(
+    DynamicList<contactPair>& found
+) const
+{
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    const label n = contactPair::nScalars;
+    scalarList mine(n*found.size());
+    forAll(found, i)
+    {
+        found[i].pack(&mine[n*i]);
+    }
+    List<scalarList> parts(nProcs);
+    {
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label p = 0; p < nProcs; ++p)
+        {
+            if (p != me)
+            {
+                UOPstream os(p, buffers);
+                os << mine;
+            }
+        }
+        buffers.finishedSends();
+        for (label p = 0; p < nProcs; ++p)
+        {
+            if (p != me)
+            {
+                UIPstream is(p, buffers);
+                is >> parts[p];
+            }
+        }
+    }
+    parts[me].transfer(mine);
+    found.clear();
+    for (const scalarList& P : parts)
+    {
+        for (label i = 0; i < P.size()/n; ++i)
+        {
+            found.append(contactPair::unpack(&P[n*i]));
+        }
+    }
 }
 
 
