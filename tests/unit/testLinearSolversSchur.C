@@ -18,7 +18,10 @@ Description
     the dense interface solve, back substitution) equals blockLU's full
     solve, also after solveAgain with another R, and the interior pivots'
     sign times det S's is blockLU's sign. A singular interior pivot block
-    makes the partial factorisation fail (no fallback). In a serial run
+    makes the partial factorisation fail (no fallback). The factorisation
+    from values held elsewhere (schurComplement's: blocks read where they
+    are) gives the Schur complement and the solve of the system's own
+    blocks to the last bit. In a serial run
     schurComplement is blockLU: the same corrections to the last bit.
 
 \*---------------------------------------------------------------------------*/
@@ -202,6 +205,63 @@ void solveThrough
 }
 
 } // End anonymous namespace
+
+
+TEST_CASE
+(
+    "blockLU factorises values held elsewhere",
+    "[linearSolver][schurComplement]"
+)
+{
+    // The system's blocks copied in reverse order into another list, the
+    // factorisation pointed at them: the same Schur complement and the
+    // same interior substitutions, bit for bit; then the copies changed
+    // (the system's blocks untouched) change the factors
+    Random rnd(31);
+    const label n = 10;
+    beamSystem sys(2*n);
+    fillSystem(sys, rnd, n);
+    boolList mark(2*n, false);
+    for (const label c : {2, 17, 5, 14})
+    {
+        mark[c] = true;
+    }
+    const label nB = sys.blocks().size();
+    List<beamSystem::block> elsewhere(nB);
+    List<const beamSystem::block*> at(nB);
+    forAll(sys.blocks(), b)
+    {
+        elsewhere[nB - 1 - b] = sys.blocks()[b];
+        at[b] = &elsewhere[nB - 1 - b];
+    }
+    blockLU own((dictionary())), view((dictionary()));
+    own.setInterface(mark);
+    view.setInterface(mark);
+    REQUIRE(own.factorise(sys));
+    REQUIRE(view.factorise(sys, at));
+    DynamicList<labelPair> posOwn, posView;
+    DynamicList<scalar> valOwn, valView;
+    own.schurBlocks(posOwn, valOwn);
+    view.schurBlocks(posView, valView);
+    CHECK(posOwn == posView);
+    CHECK(valOwn == valView);
+    scalarList xOwn(6*2*n), xView;
+    forAll(xOwn, i)
+    {
+        xOwn[i] = rnd.sample01<scalar>() - 0.5;
+    }
+    xView = xOwn;
+    own.forwardSubstitute(xOwn);
+    own.backSubstitute(xOwn);
+    view.forwardSubstitute(xView);
+    view.backSubstitute(xView);
+    CHECK(xOwn == xView);
+
+    elsewhere[0].nw *= 2;
+    REQUIRE(view.factorise(sys, at));
+    view.schurBlocks(posView, valView);
+    CHECK(valOwn != valView);
+}
 
 
 TEST_CASE

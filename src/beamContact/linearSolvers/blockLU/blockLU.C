@@ -33,7 +33,8 @@ namespace beamLinearSolvers
 
 bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
 (
-    const beamSystem& system
+    const beamSystem& system,
+    const beamSystem::block* const* values
 )
 {
     const label n = diag_.size();
@@ -54,7 +55,7 @@ bool Foam::beamLinearSolvers::blockLU::factoriseBlocks
         for (label r = rowBlockStart_[i]; r < rowBlockStart_[i + 1]; ++r)
         {
             const label b = blocksOfRow_[r];
-            const beamSystem::block& B = blocks[b];
+            const beamSystem::block& B = values ? *values[b] : blocks[b];
             scalar* v = &values_[36*slotOfBlock_[b]];
             for (int a = 0; a < 3; ++a)
             {
@@ -273,7 +274,7 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
     prepare(system);
     fellBack_ = false;
     factorised_ = false;
-    if (!factoriseBlocks(system))
+    if (!factoriseBlocks(system, nullptr))
     {
         if (!interface_.empty())
         {
@@ -296,6 +297,19 @@ bool Foam::beamLinearSolvers::blockLU::factorise(beamSystem& system)
     }
     factorised_ = true;
     return true;
+}
+
+
+bool Foam::beamLinearSolvers::blockLU::factorise
+(
+    const beamSystem& system,
+    const UList<const beamSystem::block*>& values
+)
+{
+    prepare(system);
+    fellBack_ = false;
+    factorised_ = factoriseBlocks(system, values.cdata());
+    return factorised_;
 }
 
 

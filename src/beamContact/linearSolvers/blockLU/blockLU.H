@@ -179,8 +179,14 @@ class blockLU
         //- rowUpdate_; the rest is compiled twice, for x86-64 and for
         //- x86-64-v3 (AVX2, FMA; taken where the processor has them), as is
         //- substitute()
+        //- The values of block b of the system are *values[b] (values
+        //- null: the system's own blocks)
         __attribute__((target_clones("arch=x86-64-v3", "default")))
-        bool factoriseBlocks(const beamSystem& system);
+        bool factoriseBlocks
+        (
+            const beamSystem& system,
+            const beamSystem::block* const* values
+        );
 
         //- Forward substitution of x with the unit lower factor of the
         //- pivot columns, and back substitution of the pivot rows
@@ -241,6 +247,15 @@ public:
         //- (interface) last; an empty list: the full factorisation. A
         //- change of the marks makes the next factorise() analyse
         void setInterface(const boolList& isInterface);
+
+        //- Factorise the pattern of the system with the values of its
+        //- block b at *values[b] (blocks held elsewhere: no copy into the
+        //- system); no fallback: false at a singular pivot block
+        bool factorise
+        (
+            const beamSystem& system,
+            const UList<const beamSystem::block*>& values
+        );
 
         //- Cell of each position in the elimination order
         const labelList& order() const

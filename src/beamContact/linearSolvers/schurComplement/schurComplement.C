@@ -62,6 +62,13 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     partVersion_(0),
     local_(),
     epoch_(-1),
+    sentFor_(),
+    toRank_(),
+    routedFor_(-1),
+    received_(),
+    slots_(),
+    values_(),
+    sources_(),
     interior_(dictionary()),
     pending_(false),
     fellBack_(false),
@@ -118,7 +125,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     // The interior of this rank, and the system's own right-hand side
     // reduced to the separator (the solve that follows, most of the time)
     interior_.setInterface(isInterface_);
-    const bool ok = interior_.factorise(local_());
+    const bool ok = interior_.factorise(local_(), sources_);
     const label n = local_->nCells();
     const label nPivots = interior_.nPivots();
     labelList cells(n - nPivots);

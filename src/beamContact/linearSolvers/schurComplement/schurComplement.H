@@ -134,10 +134,22 @@ class schurComplement
         //- of the blocks are sent
         List<labelPair> sentFor_;
 
+        //- Per rank: the blocks of the system routed to it, and the
+        //- (epoch, pattern version, part version) of the system they were
+        //- routed for (while it holds, the routing is kept)
+        List<labelList> toRank_;
+        FixedList<label, 3> routedFor_;
+
         //- Per rank (this one too): the positions of the blocks last
         //- received from it, and the block of local_ of each
         List<List<labelPair>> received_;
         List<labelList> slots_;
+
+        //- Per rank: the values of the blocks last received from it (36 per
+        //- block); and where the values of each block of local_ are for
+        //- its factorisation (in this rank's system, a message, local_)
+        List<scalarList> values_;
+        List<const beamSystem::block*> sources_;
 
         //- The partial factorisation of local_
         blockLU interior_;

@@ -127,32 +127,48 @@ void Foam::beamLinearSolvers::schurComplement::exchange
 
     // The rank of each block: that of its interior cell, else (between
     // separator cells) this one. A block joining two ranks' interiors
-    // stays here, its cells made separator cells
+    // stays here, its cells made separator cells (which changes the parts:
+    // a routing kept is one without such blocks)
     const UList<labelPair>& pos = system.positions();
     const UList<beamSystem::block>& blocks = system.blocks();
-    List<DynamicList<label>> toRank(nProcs);
+    const FixedList<label, 3> routing
+    ({
+        system.epoch(), system.patternVersion(), partVersion_
+    });
     DynamicList<label> newSeparator;
-    forAll(pos, b)
+    if (routing != routedFor_)
     {
-        const label pr = part_[pos[b].first()];
-        const label pc = part_[pos[b].second()];
-        if (pr >= 0 && pc >= 0 && pr != pc)
+        routedFor_ = routing;
+        List<DynamicList<label>> to(nProcs);
+        forAll(pos, b)
         {
-            newSeparator.append(pos[b].first());
-            newSeparator.append(pos[b].second());
-            toRank[me].append(b);
+            const label pr = part_[pos[b].first()];
+            const label pc = part_[pos[b].second()];
+            if (pr >= 0 && pc >= 0 && pr != pc)
+            {
+                newSeparator.append(pos[b].first());
+                newSeparator.append(pos[b].second());
+                to[me].append(b);
+            }
+            else
+            {
+                to[pr >= 0 ? pr : (pc >= 0 ? pc : me)].append(b);
+            }
         }
-        else
+        toRank_.setSize(nProcs);
+        forAll(to, p)
         {
-            toRank[pr >= 0 ? pr : (pc >= 0 ? pc : me)].append(b);
+            toRank_[p].transfer(to[p]);
         }
     }
+    const List<labelList>& toRank = toRank_;
 
     // The values of the blocks to a rank (36 per block, as they are laid
     // out), their positions only if the pattern or the parts changed
     static_assert(sizeof(beamSystem::block) == 36*sizeof(scalar), "block");
     const labelPair version(system.patternVersion(), partVersion_);
-    List<scalarList> values(nProcs);
+    List<scalarList>& values = values_;
+    values.setSize(nProcs);
     auto pack = [&](const label p)
     {
         values[p].setSize(36*toRank[p].size());
@@ -240,10 +256,11 @@ void Foam::beamLinearSolvers::schurComplement::exchange
         setLocalCells(system.nCells());
     }
 
-    // The blocks into it: the slot of each received block found once per
-    // positions received
+    // The values of its blocks: the slot of each received block found once
+    // per positions received; a block of one part (most) read where it is
+    // (this rank's system, the message), one of several parts summed into
+    // the local system in the ranks' order
     beamSystem& local = local_();
-    local.reset();
     forAll(received_, p)
     {
         const List<labelPair>& P = received_[p];
@@ -261,21 +278,47 @@ void Foam::beamLinearSolvers::schurComplement::exchange
                 slot[k] = label(&b - local.blocks().cdata());
             }
         }
-        // (this rank's own blocks straight from the system)
-        UList<beamSystem::block>& B = local.blocks();
-        const scalar* v = values[p].cdata();
+    }
+    UList<beamSystem::block>& B = local.blocks();
+    sources_.setSize(B.size());
+    sources_ = nullptr;
+    forAll(received_, p)
+    {
+        const labelList& slot = slots_[p];
         forAll(slot, k)
         {
-            if (p == me)
+            const beamSystem::block* v =
+                p == me
+              ? &blocks[toRank[me][k]]
+              : reinterpret_cast<const beamSystem::block*>
+                (
+                    &values_[p][36*k]
+                );
+            const label l = slot[k];
+            if (!sources_[l])
             {
-                v = &blocks[toRank[me][k]].nw.xx();
+                sources_[l] = v;
+                continue;
             }
-            scalar* x = &B[slot[k]].nw.xx();
+            if (sources_[l] != &B[l])
+            {
+                B[l] = *sources_[l];
+                sources_[l] = &B[l];
+            }
+            scalar* x = &B[l].nw.xx();
+            const scalar* y = &v->nw.xx();
             for (int j = 0; j < 36; ++j)
             {
-                x[j] += v[j];
+                x[j] += y[j];
             }
-            v += 36;
+        }
+    }
+    forAll(sources_, l)
+    {
+        if (!sources_[l])
+        {
+            B[l] = beamSystem::block{Zero, Zero, Zero, Zero};
+            sources_[l] = &B[l];
         }
     }
 }
