@@ -18,8 +18,9 @@ Description
     of the separator only.
 
     - The partition (rowPartition, at the first factorisation of every load
-      step): the system's, which the Newton solver makes at the start of
-      every step by bisection of the cell centres, and by which the ranks
+      step): the system's, which the Newton solver makes by bisection of
+      the cell centres (again at the start of a step where the last no
+      longer holds: rowPartition), and by which the ranks
       assemble the rows (a system without one: a bisection of the cell
       numbers). It is not the ranks' beams: on a net all of whose contacts
       join a rank's beams to the other's, a cut between two beams of one
@@ -28,11 +29,14 @@ Description
       was assembled there), else a block whose column is one to that rank;
       a block between separator cells stays where it was assembled (one
       exchange per factorisation, the values only while the pattern
-      holds).
+      holds; the routing kept while the pattern and the parts hold).
       A block joining the interiors of two ranks (a contact that appeared
       in the step) makes both its cells separator cells, on every rank.
     - Each rank's system: its interior cells and the separator cells its
-      blocks reach. It eliminates the interior (blockLU's partial
+      blocks reach; the values of a block of one rank's part are read
+      where they are (this rank's system, the message: blockLU's
+      factorise with the blocks' values), those of several parts summed
+      in the ranks' order. It eliminates the interior (blockLU's partial
       factorisation: AMD order of the interior, separator cells last),
       which leaves its part of the Schur complement
       S_p = A_GG,p - A_GI A_II^-1 A_IG. The master sums the parts into the
