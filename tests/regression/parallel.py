@@ -34,7 +34,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   (1e-10 of the largest value); a restart of the decomposed run from
   t = 0.5 reproduces the straight parallel run at t = 1 (beamState
   within 1e-8, the issue's tolerance), also with schurComplement;
-  foamToVTK runs on the reconstructed case.
+  foamToVTK runs on the reconstructed case. The schurComplement run
+  bisects the rows again only where the partition no longer holds (fewer
+  bisections than half its steps), and prints every rank's split.
 - The critical-point check (stopAtCriticalPoints, eigenvalue estimates by
   solveAgain) on two round beams shortened past buckling, one per rank,
   gathered and schurComplement: the same stop, the same residuals within
@@ -118,9 +120,28 @@ d = state_difference(state(par + "/processor1", "1"),
 check(d <= 1e-8, "net5x5: restart of the decomposed run from t = 0.5 ="
       " straight parallel run at t = 1 within %.1e (<= 1e-8)" % d)
 
+# The partition of the rows kept while it holds (100 steps, contacts
+# appearing until t = 0.6), and each rank's split: rank 0's the master's
+# own line (the same numbers)
+schur5 = os.path.join(bc.RUN, "parallel_net5x5_schur2")
+with open(os.path.join(schur5, "log.beamContactFoam")) as f:
+    text = f.read()
+line = re.findall(r"Wall-clock time: .*", text)[-1]
+m = re.search(r"(\d+) bisections of the rows", line)
+ranks = re.findall(r"^    rank (\d+): assembly (\S+) s .*linear solver (\S+)"
+                   r" s", text, re.M)
+own = (re.search(r"assembly (\S+) s", line).group(1),
+       re.search(r"linear solver (\S+) s", line).group(1))
+check(m is not None and 1 <= int(m.group(1)) < 50
+      and [r[0] for r in ranks] == ["0", "1"] and ranks[0][1:] == own,
+      "net5x5, schurComplement: %s bisections of the rows in 100 steps"
+      " (1 ... 49: kept while they hold); the split of each rank printed"
+      " (ranks %s), rank 0's = the master's (assembly %s s, linear solver"
+      " %s s)" % (m.group(1) if m else "no", [r[0] for r in ranks],
+                  own[0], own[1]))
+
 # ... with schurComplement, whose partition at the restart has no pattern
 # of a step before to go by (the straight run's had one)
-schur5 = os.path.join(bc.RUN, "parallel_net5x5_schur2")
 restart = pc.restart_case(schur5, "parallel_net5x5_schur_restart", "0.5")
 bc.run_parallel(restart, 2, log="log.restart", mesh=False)
 d = max(state_difference(state(schur5 + "/processor%d" % p, "1"),

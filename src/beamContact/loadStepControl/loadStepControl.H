@@ -356,7 +356,8 @@ public:
         void write();
 
         //- Print the wall-clock times of assembly, contact search, linear
-        //- solver, output and in total (also when the run stops)
+        //- solver, output and in total (also when the run stops); in a
+        //- parallel run also each rank's (gathered on the master)
         void printTimes() const;
 };
 

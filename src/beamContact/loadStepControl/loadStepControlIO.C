@@ -277,6 +277,28 @@ void Foam::loadStepControl::printTimes() const
     }
     Info<< ", output " << outputTime_ << " s, total "
         << wallClock_.elapsedTime() << " s" << nl;
+
+    // A parallel run: every rank's split (its waits show in its
+    // communication: the balance of the ranks)
+    if (Pstream::parRun())
+    {
+        List<scalarList> times(Pstream::nProcs());
+        times[Pstream::myProcNo()] = scalarList
+        ({
+            newton_.assemblyTime(), model_.communicationTime(),
+            newton_.solveTime(), newton_.communicationTime(), outputTime_
+        });
+        Pstream::gatherList(times);
+        Info<< "Wall-clock time of each rank:" << nl;
+        for (label p = 0; Pstream::master() && p < times.size(); ++p)
+        {
+            const scalarList& t = times[p];
+            Info<< "    rank " << p << ": assembly " << t[0]
+                << " s (communication " << t[1] << " s), linear solver "
+                << t[2] << " s (communication " << t[3] << " s), output "
+                << t[4] << " s" << nl;
+        }
+    }
     Info().precision(precision);
 }
 
