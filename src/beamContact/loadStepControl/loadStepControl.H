@@ -357,8 +357,9 @@ public:
 
         //- Print the wall-clock times of assembly, contact search, linear
         //- solver, output and in total (also when the run stops); in a
-        //- parallel run also each rank's (gathered on the master)
-        void printTimes() const;
+        //- parallel run with eachRank also each rank's (gathered on the
+        //- master: a collective, so not where the run stops)
+        void printTimes(const bool eachRank = true) const;
 };
 
 

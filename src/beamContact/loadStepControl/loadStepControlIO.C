@@ -216,7 +216,7 @@ void Foam::loadStepControl::stop(const string& why)
         completeTime();
     }
 
-    printTimes();
+    printTimes(false);
     FatalErrorInFunction
         << why.c_str() << nl
         << (converged ? "Wrote" : "Nothing written: the start time holds")
@@ -250,7 +250,7 @@ void Foam::loadStepControl::write()
 }
 
 
-void Foam::loadStepControl::printTimes() const
+void Foam::loadStepControl::printTimes(const bool eachRank) const
 {
     model_.reportContact();
     const label precision = Info().precision(3);
@@ -279,14 +279,16 @@ void Foam::loadStepControl::printTimes() const
         << wallClock_.elapsedTime() << " s" << nl;
 
     // A parallel run: every rank's split (its waits show in its
-    // communication: the balance of the ranks)
-    if (Pstream::parRun())
+    // communication, and in the contact search's exchange of the pairs
+    // found: the balance of the ranks)
+    if (Pstream::parRun() && eachRank)
     {
         List<scalarList> times(Pstream::nProcs());
         times[Pstream::myProcNo()] = scalarList
         ({
-            newton_.assemblyTime(), model_.communicationTime(),
-            newton_.solveTime(), newton_.communicationTime(), outputTime_
+            newton_.assemblyTime(), model_.contactSearchTime(),
+            model_.communicationTime(), newton_.solveTime(),
+            newton_.communicationTime(), outputTime_
         });
         Pstream::gatherList(times);
         Info<< "Wall-clock time of each rank:" << nl;
@@ -294,9 +296,10 @@ void Foam::loadStepControl::printTimes() const
         {
             const scalarList& t = times[p];
             Info<< "    rank " << p << ": assembly " << t[0]
-                << " s (communication " << t[1] << " s), linear solver "
-                << t[2] << " s (communication " << t[3] << " s), output "
-                << t[4] << " s" << nl;
+                << " s (contact search " << t[1] << " s, communication "
+                << t[2] << " s), linear solver " << t[3]
+                << " s (communication " << t[4] << " s), output " << t[5]
+                << " s" << nl;
         }
     }
     Info().precision(precision);

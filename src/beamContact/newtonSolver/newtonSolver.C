@@ -185,7 +185,8 @@ void Foam::newtonSolver::start
 {
     // A distributed linear solver owns the rows of this rank's cells; the
     // rows are assembled by the ranks of a bisection of the cell centres
-    // (the replicated state) and of the last step's pattern
+    // (the replicated state) and of the pattern of the step before it,
+    // made again at a step where the last one no longer holds
     if (Pstream::parRun())
     {
         linearSolver_->setOwnedCells

@@ -124,7 +124,7 @@ class newtonSolver
         beamSystem system_;
 
         //- A parallel run: the ranks that assemble the rows (set in the
-        //- system at the start of every step)
+        //- system at the start of a step where a new one is made)
         rowPartition partition_;
 
         //- Corrections

@@ -370,16 +370,31 @@ bool Foam::rowPartition::update
         }
         bisect(centres, edges, Pstream::nProcs(), rank_, separator_);
 
-        // The parts' weights, as holds() measures them
+        // The parts' weights as holds() measures them: 1 per cell and per
+        // block of its row off the diagonal (the pattern need not be
+        // symmetric: a line contact's slave rows reach the master's
+        // nodes, not the other way)
         List<scalar> weights(Pstream::nProcs(), Zero);
         for (const label r : rank_)
         {
             weights[r] += 1;
         }
-        for (const labelPair& e : edges)
+        keys.clear();
+        for (const List<labelPair>& P : positions)
         {
-            weights[rank_[e.first()]] += 1;
-            weights[rank_[e.second()]] += 1;
+            for (const labelPair& p : P)
+            {
+                if (p.first() != p.second())
+                {
+                    keys.push_back(p.first()*N + p.second());
+                }
+            }
+        }
+        std::sort(keys.begin(), keys.end());
+        keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+        for (const std::uint64_t k : keys)
+        {
+            weights[rank_[label(k/N)]] += 1;
         }
         imbalance_ = imbalance(weights);
     }

@@ -26,9 +26,13 @@ Description
     O(n^2) for a test of all pairs.
 
     Split into parts (the ranks of a parallel run): part k of n takes the
-    grid cells of the k-th n-th of the entries ordered by their first grid
-    coordinate (whole columns of the grid), so that the parts' pairs, in
-    the order of the parts, are those of the whole search in its order.
+    grid cells of a slab of the first grid coordinate, from the k-th n-th
+    of the entries ordered by that coordinate to the (k+1)-th (whole
+    slabs: entries of one coordinate value all go to one part, so the
+    shares are uneven where many share one, and boxes all within one slab,
+    e.g. a net in a plane x = const, leave the other parts without work),
+    so that the parts' pairs, in the order of the parts, are those of the
+    whole search in its order.
 
 SourceFiles
     contactSearch.C

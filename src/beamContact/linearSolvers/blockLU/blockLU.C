@@ -306,6 +306,13 @@ bool Foam::beamLinearSolvers::blockLU::factorise
     const UList<const beamSystem::block*>& values
 )
 {
+    if (values.size() != system.blocks().size())
+    {
+        FatalErrorInFunction
+            << values.size() << " block values for the "
+            << system.blocks().size() << " blocks of the system"
+            << abort(FatalError);
+    }
     prepare(system);
     fellBack_ = false;
     factorised_ = factoriseBlocks(system, values.cdata());
