@@ -39,6 +39,7 @@ Description
 
 SourceFiles
     rowPartition.C
+    rowPartitionBisection.C
 
 \*---------------------------------------------------------------------------*/
 

@@ -195,8 +195,7 @@ class beamToBeamContact
         //- cells of trackedLine_)
         void search(DynamicList<contactPair>& found) const;
 
-        //- A parallel run: the pairs found by every rank (its share of
-        //- the candidates), in the ranks' order, on every rank
+        //- The pairs every rank found, in the ranks' order, on every rank
         void gatherFound(DynamicList<contactPair>& found) const;
 
         //- Track a pair of state p (not yet evaluated)
