@@ -145,19 +145,20 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
     interiorTime_ += timer.cpu();
 
-    // To the master: the interior's success and sign, the separator cells,
-    // the Schur complement, the reduced right-hand side. Back: (0 failed,
-    // 1 factorised, 2 fall back; the sign) and the separator solution of
-    // the rank's cells
+    // To the separator rank: the interior's success and sign, the
+    // separator cells, the Schur complement, the reduced right-hand side.
+    // Back: (0 failed, 1 factorised, 2 fall back; the sign) and the
+    // separator solution of the rank's cells
     labelPair result(0, 0);
-    if (!Pstream::master())
+    const label me = Pstream::myProcNo();
+    if (!solvesSeparator())
     {
         {
-            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            OPstream os(Pstream::commsTypes::scheduled, separatorRank());
             os  << ok << interior_.determinantSign() << cells
                 << schurPositions << schurValues << xG;
         }
-        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        IPstream is(Pstream::commsTypes::scheduled, separatorRank());
         scalarList solution;
         is >> result >> solution;
         if (result.first() == 1)
@@ -173,12 +174,16 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         List<labelList> C(nProcs);
         List<List<labelPair>> SP(nProcs);
         List<scalarList> SV(nProcs), g(nProcs);
-        C[0] = cells;
-        SP[0] = schurPositions;
-        SV[0] = schurValues;
-        g[0] = xG;
-        for (label p = 1; p < nProcs; ++p)
+        C[me] = cells;
+        SP[me] = schurPositions;
+        SV[me] = schurValues;
+        g[me] = xG;
+        for (label p = 0; p < nProcs; ++p)
         {
+            if (p == me)
+            {
+                continue;
+            }
             IPstream is(Pstream::commsTypes::scheduled, p);
             bool okP;
             label signP;
@@ -212,14 +217,17 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             result = labelPair(2, 0);
         }
         interfaceTime_ += timer.cpu();
-        for (label p = 1; p < nProcs; ++p)
+        for (label p = 0; p < nProcs; ++p)
         {
-            OPstream os(Pstream::commsTypes::scheduled, p);
-            os << result << g[p];
+            if (p != me)
+            {
+                OPstream os(Pstream::commsTypes::scheduled, p);
+                os << result << g[p];
+            }
         }
         if (result.first() == 1)
         {
-            xG = g[0];
+            xG = g[me];
         }
     }
     epoch_ = system.epoch();

@@ -14,8 +14,9 @@ Class
 Description
     Distributed direct solver of a parallel run by substructuring: the
     cells are split into one interior per rank and a separator between
-    them; each rank eliminates its interior, the master solves the system
-    of the separator only.
+    them; each rank eliminates its interior, the last rank (the separator
+    rank: the master writes the output) solves the system of the
+    separator only.
 
     - The partition (rowPartition, at the first factorisation of every load
       step): the system's, which the Newton solver makes by bisection of
@@ -39,17 +40,18 @@ Description
       in the ranks' order. It eliminates the interior (blockLU's partial
       factorisation: AMD order of the interior, separator cells last),
       which leaves its part of the Schur complement
-      S_p = A_GG,p - A_GI A_II^-1 A_IG. The master sums the parts into the
-      separator system and factorises it with blockLU.
+      S_p = A_GG,p - A_GI A_II^-1 A_IG. The separator rank sums the parts
+      into the separator system and factorises it with blockLU.
     - A solve: forward substitution on each rank's interior, the reduced
-      right-hand sides to the master (which adds the separator's own),
+      right-hand sides to the separator rank (which adds the separator's
+      own),
       the separator solution back to the ranks, back substitution of the
       interiors, and the corrections of all cells to every rank (one
       MPI_Allgatherv: the state is replicated). The factorisation sends the
       reduced right-hand side of the system's own residuals along with the
       Schur complement, and gets the separator solution back with the
       result: a solve() takes four message rounds (the exchange's two,
-      the master's, the allgather).
+      the separator rank's, the allgather).
     - The sign of the determinant: the product of the interior pivot
       blocks' signs of all ranks and of the separator system's.
     - A singular interior pivot block on any rank: the system (and any
@@ -69,7 +71,7 @@ Usage
     \endtable
     With DebugSwitches { schurComplement 1; } every rank prints at the end
     its CPU seconds in the interior factorisation and substitutions and in
-    the separator system (master), and its wall-clock seconds in
+    the separator system (the last rank), and its wall-clock seconds in
     communication.
 
 SourceFiles
@@ -87,6 +89,7 @@ SourceFiles
 #include "blockLU.H"
 #include "clockTime.H"
 #include "cpuTimeCxx.H"
+#include "Pstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -113,7 +116,8 @@ class schurComplement
         label partVersion_;
 
         //- Per rank the cells whose corrections it computes: its interior
-        //- cells ascending (the master's followed by the separator)
+        //- cells ascending (the separator rank's followed by the
+        //- separator)
         List<labelList> solvedCells_;
 
         //- The separator cells ascending, and the position of each cell
@@ -161,7 +165,7 @@ class schurComplement
         //- Is a local cell a separator cell?
         boolList isInterface_;
 
-        //- Master: the separator cells of each rank's system (global
+        //- Separator rank: the separator cells of each rank's system (global
         //- cells, in the rank's elimination order), the separator system,
         //- its solver and its last solution (6 per separator cell)
         List<labelList> interfaceCells_;
@@ -226,6 +230,19 @@ class schurComplement
 
     // Private Member Functions
 
+        //- The rank that solves the separator system: the last (the
+        //- master writes the output, which the other ranks would wait for)
+        static label separatorRank()
+        {
+            return Pstream::nProcs() - 1;
+        }
+
+        //- Whether this rank is the separator rank
+        static bool solvesSeparator()
+        {
+            return Pstream::myProcNo() == separatorRank();
+        }
+
         //- part_ of the system's partition (or of one of its pattern)
         void partition(const beamSystem& system);
 
@@ -240,7 +257,7 @@ class schurComplement
         //- local_ and the separator marks (schurComplementExchange.C)
         void exchange(const beamSystem& system);
 
-        //- Master: the separator system of the gathered parts of the Schur
+        //- Separator rank: the separator system of the gathered parts of the Schur
         //- complement (rank by rank: its separator cells, the positions in
         //- them and the values)
         void assembleInterface
@@ -259,7 +276,7 @@ class schurComplement
         //- substituted: its separator part reduced
         void reduce(const UList<vector>& Rn, const UList<vector>& Rm);
 
-        //- Master: the separator solution (into xS_) for the separator's
+        //- Separator rank: the separator solution (into xS_) for the separator's
         //- residuals and the reduced right-hand sides of the ranks, and
         //- into them (in place, 6 per separator cell of each rank)
         void solveInterface

@@ -12,7 +12,7 @@ License
 Description
     The communication of schurComplement's factorisation: the blocks to
     the ranks of the interiors they touch, with the separator cells that
-    new blocks add, and the master's separator system.
+    new blocks add, and the separator system on its rank.
 
 \*---------------------------------------------------------------------------*/
 

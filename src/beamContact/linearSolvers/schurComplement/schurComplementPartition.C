@@ -57,7 +57,10 @@ void Foam::beamLinearSolvers::schurComplement::setParts()
     solvedCells_.setSize(nProcs);
     forAll(solvedCells_, p)
     {
-        solvedCells_[p].setSize(counts[p] + (p == 0 ? counts[nProcs] : 0));
+        solvedCells_[p].setSize
+        (
+            counts[p] + (p == separatorRank() ? counts[nProcs] : 0)
+        );
     }
     separator_.setSize(counts[nProcs]);
     separatorIndex_.setSize(part_.size());
@@ -75,10 +78,11 @@ void Foam::beamLinearSolvers::schurComplement::setParts()
             solvedCells_[part_[c]][fill[part_[c]]++] = c;
         }
     }
-    // The master also gives the separator's corrections
+    // The separator rank also gives the separator's corrections
+    const label s = separatorRank();
     forAll(separator_, k)
     {
-        solvedCells_[0][counts[0] + k] = separator_[k];
+        solvedCells_[s][counts[s] + k] = separator_[k];
     }
 }
 

@@ -11,7 +11,7 @@ License
 
 Description
     schurComplement's solves: the right-hand side reduced to the separator,
-    the master's separator solution, the back substitution and the
+    the separator rank's solution of the separator system, the back substitution and the
     corrections of all cells on every rank.
 
 \*---------------------------------------------------------------------------*/
@@ -108,8 +108,8 @@ void Foam::beamLinearSolvers::schurComplement::finish
     phaseTimer timer;
     interior_.backSubstitute(x_);
 
-    // This rank's corrections: its interior cells ascending (the master's
-    // followed by the separator)
+    // This rank's corrections: its interior cells ascending (the separator
+    // rank's followed by the separator)
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     const labelList& order = interior_.order();
@@ -134,7 +134,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
             mine = std::copy(&x_[6*i], &x_[6*i] + 6, mine);
         }
     }
-    if (Pstream::master())
+    if (solvesSeparator())
     {
         std::copy(xS_.begin(), xS_.begin() + 6*separator_.size(), mine);
     }
@@ -195,18 +195,19 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     reduce(Rn, Rm);
     interiorTime_ += timer.cpu();
 
-    // The reduced right-hand sides to the master, its separator solution
-    // of each rank's cells back
+    // The reduced right-hand sides to the separator rank, its separator
+    // solution of each rank's cells back
     const label n = local_->nCells();
     const label nPivots = interior_.nPivots();
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
-    if (!Pstream::master())
+    const label me = Pstream::myProcNo();
+    if (!solvesSeparator())
     {
         {
-            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            OPstream os(Pstream::commsTypes::scheduled, separatorRank());
             os << xG;
         }
-        IPstream is(Pstream::commsTypes::scheduled, Pstream::masterNo());
+        IPstream is(Pstream::commsTypes::scheduled, separatorRank());
         scalarList solution;
         is >> solution;
         xG = solution;
@@ -215,21 +216,27 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     {
         const label nProcs = Pstream::nProcs();
         List<scalarList> g(nProcs);
-        g[0] = xG;
-        for (label p = 1; p < nProcs; ++p)
+        g[me] = xG;
+        for (label p = 0; p < nProcs; ++p)
         {
-            IPstream is(Pstream::commsTypes::scheduled, p);
-            is >> g[p];
+            if (p != me)
+            {
+                IPstream is(Pstream::commsTypes::scheduled, p);
+                is >> g[p];
+            }
         }
         commTime_ += timer.wall();
         solveInterface(g, Rn, Rm);
         interfaceTime_ += timer.cpu();
-        for (label p = 1; p < nProcs; ++p)
+        for (label p = 0; p < nProcs; ++p)
         {
-            OPstream os(Pstream::commsTypes::scheduled, p);
-            os << g[p];
+            if (p != me)
+            {
+                OPstream os(Pstream::commsTypes::scheduled, p);
+                os << g[p];
+            }
         }
-        xG = g[0];
+        xG = g[me];
     }
     commTime_ += timer.wall();
     finish(dw, dpsi);
