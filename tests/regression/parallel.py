@@ -34,7 +34,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   (1e-10 of the largest value); a restart of the decomposed run from
   t = 0.5 reproduces the straight parallel run at t = 1 (beamState
   within 1e-8, the issue's tolerance), also with schurComplement;
-  foamToVTK runs on the reconstructed case. The schurComplement run
+  foamToVTK runs on the reconstructed case, and foamToVTK -parallel on
+  the decomposed one gives its cells, points and W (float32, 1e-6). The
+  schurComplement run
   bisects the rows again only where the partition no longer holds (fewer
   bisections than half its steps), and prints every rank's split.
 - The critical-point check (stopAtCriticalPoints, eigenvalue estimates by
@@ -111,6 +113,53 @@ with open(os.path.join(par, "log.foamToVTK"), "w") as f:
                          stdout=f, stderr=subprocess.STDOUT)
 check(rc == 0 and os.path.isdir(os.path.join(par, "VTK")),
       "net5x5: foamToVTK on the reconstructed case, exit %d" % rc)
+
+
+def vtk_arrays(case, name):
+    """NumberOfCells and the Points and W arrays of the internal.vtu of
+    the latest time that foamToVTK -ascii -name <name> wrote in case."""
+    top = os.path.join(case, name)
+    series = sorted(d for d in os.listdir(top)
+                    if os.path.isdir(os.path.join(top, d)))
+    with open(os.path.join(top, series[-1], "internal.vtu")) as f:
+        text = f.read()
+    cells = int(re.search(r"NumberOfCells='(\d+)'", text).group(1))
+    arrays = {}
+    for key in ("Points", "W"):
+        m = re.search(r"<DataArray[^>]*Name='%s'[^>]*>(.*?)</DataArray>"
+                      % key, text, re.S)
+        arrays[key] = [float(x) for x in m.group(1).split()] if m else []
+    return cells, arrays
+
+
+# foamToVTK -parallel on the decomposed case: the same cells, points and W
+# as foamToVTK on the reconstructed one (both ASCII, float32)
+with open(os.path.join(par, "log.foamToVTK.ascii"), "w") as f:
+    rcS = subprocess.call(["foamToVTK", "-case", par, "-latestTime",
+                           "-ascii", "-name", "VTKreconstructed"],
+                          stdout=f, stderr=subprocess.STDOUT)
+with open(os.path.join(par, "log.foamToVTK.parallel"), "w") as f:
+    rcP = subprocess.call(bc.mpirun(2) + ["foamToVTK", "-parallel", "-case",
+                                          par, "-latestTime", "-ascii",
+                                          "-name", "VTKparallel"],
+                          stdout=f, stderr=subprocess.STDOUT)
+try:
+    nS, aS = vtk_arrays(par, "VTKreconstructed")
+    nP, aP = vtk_arrays(par, "VTKparallel")
+except (OSError, AttributeError, IndexError):
+    nS, aS, nP, aP = -1, {}, -2, {}
+worst = 0.0
+same = nS == nP and all(aS.get(k) and len(aS[k]) == len(aP.get(k, []))
+                        for k in ("Points", "W"))
+if same:
+    for k in ("Points", "W"):
+        scale = max(abs(x) for x in aS[k]) or 1.0
+        worst = max([worst] + [abs(x - y)/scale
+                               for x, y in zip(aS[k], aP[k])])
+check(rcS == 0 and rcP == 0 and same and nS == 510 and worst <= 1e-6,
+      "net5x5: foamToVTK -parallel on the decomposed case, exit %d: %d"
+      " cells (reconstructed %d, want 510), points and W within %.1e of"
+      " the reconstructed case's (<= 1e-6, float32)" % (rcP, nP, nS, worst))
 
 # Restart of the decomposed run from t = 0.5
 restart = pc.restart_case(par, "parallel_net5x5_restart", "0.5")
