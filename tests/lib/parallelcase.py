@@ -2,7 +2,8 @@
 parallelFeatures.py): cases run serially and on N ranks with the same
 changes, and their comparison: steps, Newton iterations, every residual
 (17 digits: the newtonSolver debug switch) within TOL of the step's first,
-the contacts.dat rows, the beamState of a time; for dynamic runs also the
+the contacts.dat rows, the other postProcessing files whole, the beamState
+of a time; for dynamic runs also the
 energy.dat rows and the fields U, Omega, W of the processors (in rank
 order: the serial cell order). Standard library only."""
 
@@ -38,6 +39,99 @@ def column_difference(a, b, groups, floors=None):
         worst = max([worst] + [abs(x[k] - y[k])/scale
                                for x, y in zip(a, b) for k in g])
     return worst
+
+
+# newton.dat's columns that are round-off of a converged state (the log's
+# residuals are compared per iteration, against the step's first)
+NEWTON_NOISE = ("residual", "correction")
+NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def quantity(kind, name):
+    """The quantity of a column of a postProcessing table, whose largest
+    value over the run is its scale: the name without its beam and end
+    (beam1_start_Wx: W) and without a vector's component (fx: f), per
+    kind of file (lineForce/<time>/<beams>.dat: lineForce)."""
+    q = name.split("_")[-1]
+    if len(q) > 1 and q[-1] in "xyz":
+        q = q[:-1]
+    return (kind, q)
+
+
+def postprocessing_difference(serial, par):
+    """The files of serial's postProcessing/ (every subdirectory) but
+    contacts.dat (compared by its rows): (number of files, of rows,
+    whether par has each with the same comment lines (their numbers, of
+    the diverged iterates of a cut-back, not compared), rows, words and
+    times, and the other files (surfaces' .vtk) the same text; the largest
+    difference of a number relative to the largest value of its quantity
+    over the run (a force component next to the others, a small force of
+    one beam: the round-off is that of the run's forces); newton.dat's
+    residual and correction not compared)."""
+    top = os.path.join(serial, "postProcessing")
+    tables = []
+    same = True
+    for d, _, names in sorted(os.walk(top)):
+        for name in sorted(names):
+            if name == "contacts.dat":
+                continue
+            rel = os.path.relpath(os.path.join(d, name), top)
+            other = os.path.join(par, "postProcessing", rel)
+            if not os.path.isfile(other):
+                same = False
+                continue
+            with open(os.path.join(top, rel)) as f:
+                a = f.read().splitlines()
+            with open(other) as f:
+                b = f.read().splitlines()
+            if not name.endswith(".dat"):
+                same = same and a == b
+                continue
+            mask = lambda lines: [NUMBER.sub("#", x) for x in lines
+                                  if x.startswith("#")]
+            ra = [x.split() for x in a if x and not x.startswith("#")]
+            rb = [x.split() for x in b if x and not x.startswith("#")]
+            if mask(a) != mask(b) or len(ra) != len(rb) \
+               or any(len(x) != len(y) or x[0] != y[0]
+                      for x, y in zip(ra, rb)):
+                same = False
+                continue
+            # (the column names: the first comment line with a word per
+            # column)
+            header = [x.lstrip("#").split() for x in a if x.startswith("#")
+                      and len(x.lstrip("#").split()) == len(ra[0] if ra
+                                                            else [])]
+            header = header[0] if header else []
+            kind = rel.split(os.sep)[0] if os.sep in rel and \
+                rel.split(os.sep)[0] != "0" else name
+            tables.append((kind, name, header, ra, rb))
+    scales = {}
+    for kind, name, header, ra, rb in tables:
+        for k, h in enumerate(header):
+            for r in ra:
+                try:
+                    v = abs(float(r[k]))
+                except ValueError:
+                    continue
+                q = quantity(kind, h)
+                scales[q] = max(scales.get(q, 0.0), v)
+    worst = 0.0
+    rows = 0
+    for kind, name, header, ra, rb in tables:
+        rows += len(ra)
+        for k in range(len(ra[0]) if ra else 0):
+            h = header[k] if k < len(header) else str(k)
+            if name == "newton.dat" and h in NEWTON_NOISE:
+                continue
+            scale = scales.get(quantity(kind, h), 0.0) or 1.0
+            for x, y in zip(ra, rb):
+                try:
+                    u, v = float(x[k]), float(y[k])
+                except ValueError:
+                    same = same and x[k] == y[k]
+                    continue
+                worst = max(worst, abs(u - v)/scale)
+    return len(tables), rows, same, worst
 
 
 def debug_switch(case):
@@ -140,10 +234,17 @@ def cut_back(log):
     return out
 
 
-def compare(check, label, serial, par, ranks, time, converged_only=False):
+def compare(check, label, serial, par, ranks, time, converged_only=False,
+            exact=True):
     """The checks of one case: steps, iterations, residuals, contacts,
-    final state. converged_only: the residuals of the solves that were cut
-    back (the same in both runs) are not compared (printed)."""
+    the other postProcessing files, final state. converged_only: the
+    residuals of the solves that were cut back (the same in both runs) are
+    not compared (printed). exact false (a distributed solver, which
+    eliminates in another order): the numbers of the other postProcessing
+    files are printed, not compared (end forces, reactions, line forces:
+    the round-off of a force is that of the section's stiffness times a
+    strain, which a run's own forces do not measure; the state they follow
+    from is compared)."""
     s = bc.newton_steps(os.path.join(serial, "log.beamContactFoam"))
     p = bc.newton_steps(os.path.join(par, "log.beamContactFoam"))
     iters = [len(x) for x in s] == [len(x) for x in p]
@@ -181,6 +282,13 @@ def compare(check, label, serial, par, ranks, time, converged_only=False):
               "%s, %d ranks: contacts.dat the same %d rows (active"
               " contacts, beams, cells) %s, numbers within %.1e (<= %g)"
               % (label, ranks, len(rs), same, worst, TOL))
+    files, rows, same, worst = postprocessing_difference(serial, par)
+    check(files > 0 and same and (worst <= TOL or not exact),
+          "%s, %d ranks: the other %d postProcessing files (%d rows) with"
+          " the same comment lines, rows, words and times %s, numbers"
+          " within %.1e of their quantity's largest %s"
+          % (label, ranks, files, rows, same, worst,
+             "(<= %g)" % TOL if exact else "(not compared: round-off)"))
     d = state_difference(state(serial, time), state(par + "/processor0",
                                                       time))
     check(d <= TOL, "%s, %d ranks: beamState at t = %s within %.1e of the"
@@ -227,7 +335,7 @@ def run_schur(check, label, tutorial, name, serial, time, entries=(),
     debug_switch(c)
     bc.run_parallel(c, ranks)
     compare(check, label + ", schurComplement", serial, c, ranks, time,
-            converged_only)
+            converged_only, exact=False)
     return c
 
 

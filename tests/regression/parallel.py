@@ -24,7 +24,13 @@ beamContactFoam -parallel) against the serial run of the same case:
   beams, cells) with numbers within 1e-10 (relative to each column's
   largest value; a force component's to the largest force, xi's to its
   range 1: a component or a closest-point parameter near zero carries the
-  round-off of its vector's size); w and Lambda of uniform/beamState (17 digits) of the
+  round-off of its vector's size); the other postProcessing files (newton,
+  beamEnds, reactions, contactSummary, lineForce, surfaces) with the same
+  comment lines, rows, words and times, and with blockLU gathered the
+  same numbers (1e-10 of the largest of each quantity over the run; the
+  distributed solvers' are printed: a force's round-off is that of the
+  section's stiffness, not of the run's forces); w and Lambda of
+  uniform/beamState (17 digits) of the
   last time within 1e-10 (of the beam length, of 1). The summed contact
   blocks of a pair across ranks are added in another order than in
   serial, so round-off may differ; 1e-10 leaves room for that and for
@@ -88,7 +94,7 @@ petscPar = bc.prepare("pointContact/net5x5", "parallel_net5x5_petsc")
 use_solver(petscPar, "petsc; petscCoeffs { type direct; }")
 debug_switch(petscPar)
 bc.run_parallel(petscPar, 2)
-compare("net5x5, petsc direct", serial, petscPar, 2, "1")
+compare("net5x5, petsc direct", serial, petscPar, 2, "1", exact=False)
 
 # reconstructPar and foamToVTK
 with open(os.path.join(par, "log.reconstructPar"), "w") as f:
