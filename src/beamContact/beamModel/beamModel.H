@@ -23,6 +23,7 @@ SourceFiles
     beamModel.C
     beamModelContact.C
     beamModelIO.C
+    beamModelTables.C
     beamModelChecks.C
     beamModelAssemble.C
     beamModelParallel.C
