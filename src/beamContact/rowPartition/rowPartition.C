@@ -49,15 +49,16 @@ Foam::scalar Foam::rowPartition::imbalance(const UList<scalar>& weights)
 }
 
 
-bool Foam::rowPartition::holds(const beamSystem& system) const
+Foam::List<Foam::scalar> Foam::rowPartition::weights
+(
+    const beamSystem& system,
+    scalar& crossing
+) const
 {
-    if (rank_.size() != system.nCells() || rank_.empty())
-    {
-        return false;
-    }
-
-    // This rank's rows: their weight (1 + the blocks of each) and the
-    // blocks that join two parts with neither end a separator cell
+    // The parts of this rank's cells, and the blocks of its system (each
+    // block is in the system of one rank: that of its row when it was
+    // assembled), the weight of the part of each block's row; the blocks
+    // that join two parts with neither end a separator cell
     const label me = Pstream::myProcNo();
     List<scalar> sums(Pstream::nProcs() + 1, Zero);
     for (const label r : rank_)
@@ -68,10 +69,10 @@ bool Foam::rowPartition::holds(const beamSystem& system) const
     {
         const label a = p.first();
         const label b = p.second();
-        if (a != b && rank_[a] == me)
+        if (a != b)
         {
-            sums[me] += 1;
-            if (rank_[b] != me && !separator_[a] && !separator_[b])
+            sums[rank_[a]] += 1;
+            if (rank_[a] != rank_[b] && !separator_[a] && !separator_[b])
             {
                 sums.last() += 1;
             }
@@ -79,10 +80,21 @@ bool Foam::rowPartition::holds(const beamSystem& system) const
     }
     Pstream::listCombineGather(sums, plusEqOp<scalar>());
     Pstream::listCombineScatter(sums);
-    return
-        sums.last() == 0
-     && imbalance(SubList<scalar>(sums, Pstream::nProcs()))
-     <= imbalance_ + imbalanceDrift;
+    crossing = sums.last();
+    sums.setSize(Pstream::nProcs());
+    return sums;
+}
+
+
+bool Foam::rowPartition::holds(const beamSystem& system) const
+{
+    if (rank_.size() != system.nCells() || rank_.empty())
+    {
+        return false;
+    }
+    scalar crossing = 0;
+    const List<scalar> w(weights(system, crossing));
+    return crossing == 0 && imbalance(w) <= imbalance_ + imbalanceDrift;
 }
 
 
@@ -139,38 +151,16 @@ bool Foam::rowPartition::update
             edges[e] = labelPair(label(keys[e]/N), label(keys[e]%N));
         }
         bisect(centres, edges, Pstream::nProcs(), rank_, separator_);
-
-        // The parts' weights as holds() measures them: 1 per cell and per
-        // block of its row off the diagonal (the pattern need not be
-        // symmetric: a line contact's slave rows reach the master's
-        // nodes, not the other way)
-        List<scalar> weights(Pstream::nProcs(), Zero);
-        for (const label r : rank_)
-        {
-            weights[r] += 1;
-        }
-        keys.clear();
-        for (const List<labelPair>& P : positions)
-        {
-            for (const labelPair& p : P)
-            {
-                if (p.first() != p.second())
-                {
-                    keys.push_back(p.first()*N + p.second());
-                }
-            }
-        }
-        std::sort(keys.begin(), keys.end());
-        keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-        for (const std::uint64_t k : keys)
-        {
-            weights[rank_[label(k/N)]] += 1;
-        }
-        imbalance_ = imbalance(weights);
     }
     Pstream::scatter(rank_);
     Pstream::scatter(separator_);
-    Pstream::scatter(imbalance_);
+
+    // The parts' imbalance as holds() measures it (1 per cell and per
+    // block of its row off the diagonal: the pattern need not be symmetric,
+    // a line contact's slave rows reach the master's nodes, not the other
+    // way)
+    scalar crossing = 0;
+    imbalance_ = imbalance(weights(system, crossing));
     return true;
 }
 

@@ -82,6 +82,13 @@ class rowPartition
         //- The largest of the weights over their mean
         static scalar imbalance(const UList<scalar>& weights);
 
+        //- The parts' weights under rank_ (1 per cell and per block off
+        //- the diagonal of its row, in the ranks' systems), and the blocks
+        //- that join two parts with neither end a separator cell: one sum
+        //- over the ranks
+        List<scalar> weights(const beamSystem& system, scalar& crossing)
+            const;
+
         //- Does the partition hold for the system's pattern (the same
         //- answer on every rank)?
         bool holds(const beamSystem& system) const;
