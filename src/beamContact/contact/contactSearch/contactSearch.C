@@ -94,6 +94,14 @@ void Foam::contactSearch::overlappingPairs
         max(meanExtent, max(cmptMax(all.span()), VSMALL)/(1 << 20));
     const point& origin = all.min();
 
+    // The grid cells of each box, [lo, hi]
+    List<FixedList<label, 3>> lo(boxes.size()), hi(boxes.size());
+    forAll(boxes, i)
+    {
+        lo[i] = gridCell(boxes[i].min(), origin, spacing);
+        hi[i] = gridCell(boxes[i].max(), origin, spacing);
+    }
+
     // The first grid coordinates of this part, [x0, x1): the part's share
     // of the entries ordered by their first coordinate
     label x0 = labelMin;
@@ -104,12 +112,9 @@ void Foam::contactSearch::overlappingPairs
         xs.reserve(8*boxes.size());
         forAll(boxes, i)
         {
-            const FixedList<label, 3> lo =
-                gridCell(boxes[i].min(), origin, spacing);
-            const FixedList<label, 3> hi =
-                gridCell(boxes[i].max(), origin, spacing);
-            const label n = (hi[1] - lo[1] + 1)*(hi[2] - lo[2] + 1);
-            for (label x = lo[0]; x <= hi[0]; ++x)
+            const label n =
+                (hi[i][1] - lo[i][1] + 1)*(hi[i][2] - lo[i][2] + 1);
+            for (label x = lo[i][0]; x <= hi[i][0]; ++x)
             {
                 xs.insert(xs.end(), n, x);
             }
@@ -135,18 +140,17 @@ void Foam::contactSearch::overlappingPairs
     entries.reserve(8*boxes.size());
     forAll(boxes, i)
     {
-        FixedList<label, 3> lo =
-            gridCell(boxes[i].min(), origin, spacing);
-        FixedList<label, 3> hi =
-            gridCell(boxes[i].max(), origin, spacing);
-        lo[0] = max(lo[0], x0);
-        hi[0] = min(hi[0], x1 - 1);
         FixedList<label, 3> c;
-        for (c[0] = lo[0]; c[0] <= hi[0]; ++c[0])
+        for
+        (
+            c[0] = max(lo[i][0], x0);
+            c[0] <= min(hi[i][0], x1 - 1);
+            ++c[0]
+        )
         {
-            for (c[1] = lo[1]; c[1] <= hi[1]; ++c[1])
+            for (c[1] = lo[i][1]; c[1] <= hi[i][1]; ++c[1])
             {
-                for (c[2] = lo[2]; c[2] <= hi[2]; ++c[2])
+                for (c[2] = lo[i][2]; c[2] <= hi[i][2]; ++c[2])
                 {
                     entries.emplace_back(key(c), i);
                 }

@@ -13,9 +13,7 @@ License
 #include "beamToBeamContact.H"
 #include "contactSearch.H"
 #include "StringStream.H"
-#include "PstreamBuffers.H"
-#include "UIPstream.H"
-#include "UOPstream.H"
+#include "Pstream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -182,27 +180,9 @@ void Foam::beamToBeamContact::gatherFound
         found[i].pack(&mine[n*i]);
     }
     List<scalarList> parts(nProcs);
-    {
-        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        for (label p = 0; p < nProcs; ++p)
-        {
-            if (p != me)
-            {
-                UOPstream os(p, buffers);
-                os << mine;
-            }
-        }
-        buffers.finishedSends();
-        for (label p = 0; p < nProcs; ++p)
-        {
-            if (p != me)
-            {
-                UIPstream is(p, buffers);
-                is >> parts[p];
-            }
-        }
-    }
     parts[me].transfer(mine);
+    Pstream::gatherList(parts);
+    Pstream::scatterList(parts);
     found.clear();
     for (const scalarList& P : parts)
     {
