@@ -257,9 +257,9 @@ class schurComplement
         //- local_ and the separator marks (schurComplementExchange.C)
         void exchange(const beamSystem& system);
 
-        //- Separator rank: the separator system of the gathered parts of the Schur
-        //- complement (rank by rank: its separator cells, the positions in
-        //- them and the values)
+        //- Separator rank: the separator system of the gathered parts of
+        //- the Schur complement (rank by rank: its separator cells, the
+        //- positions in them and the values)
         void assembleInterface
         (
             const List<labelList>& cells,
@@ -276,9 +276,10 @@ class schurComplement
         //- substituted: its separator part reduced
         void reduce(const UList<vector>& Rn, const UList<vector>& Rm);
 
-        //- Separator rank: the separator solution (into xS_) for the separator's
-        //- residuals and the reduced right-hand sides of the ranks, and
-        //- into them (in place, 6 per separator cell of each rank)
+        //- Separator rank: the separator solution (into xS_) for the
+        //- separator's residuals and the reduced right-hand sides of the
+        //- ranks, and into them (in place, 6 per separator cell of each
+        //- rank)
         void solveInterface
         (
             List<scalarList>& g,

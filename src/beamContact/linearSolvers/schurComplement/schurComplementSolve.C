@@ -11,8 +11,8 @@ License
 
 Description
     schurComplement's solves: the right-hand side reduced to the separator,
-    the separator rank's solution of the separator system, the back substitution and the
-    corrections of all cells on every rank.
+    the separator rank's solution of the separator system, the back
+    substitution and the corrections of all cells on every rank.
 
 \*---------------------------------------------------------------------------*/
 
