@@ -33,9 +33,10 @@ Description
     in the linear solver) and the parts' imbalance (the largest weight
     over the mean) has grown by no more than 0.05 since the bisection;
     that test is one sum over the ranks. On a woven net, whose every
-    contact joins a beam of one direction to one of the other, a cut between two beams of one
-    direction crosses only the beams of the other, one cell each. The same
-    partition on every rank (made on the master, scattered).
+    contact joins a beam of one direction to one of the other, a cut
+    between two beams of one direction crosses only the beams of the
+    other, one cell each. The same partition on every rank (made on the
+    master, scattered).
 
 SourceFiles
     rowPartition.C
