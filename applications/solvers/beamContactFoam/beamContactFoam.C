@@ -62,6 +62,7 @@ Usage
 #include "sigFpe.H"
 #include "beamModel.H"
 #include "loadStepControl.H"
+#include "parallelLog.H"
 #include "incompleteTimes.H"
 #include "uniformState.H"
 
@@ -78,8 +79,9 @@ int main(int argc, char *argv[])
         " inertia and time is physical. Each step is solved by"
         " Newton-Raphson on the coupled system of all beams and their"
         " contacts. In parallel (-parallel, after beamMesh, beamDecompose"
-        " and decomposePar) each rank assembles its beams and the contacts"
-        " of its beams; the master solves the coupled system."
+        " and decomposePar) each rank assembles the rows of its part of the"
+        " cells; the coupled system is solved on the master (blockLU) or"
+        " distributed (schurComplement, petsc)."
     );
     argList::addNote("");
     argList::addNote
@@ -139,6 +141,9 @@ int main(int argc, char *argv[])
     loadStepControl loadSteps(runTime, beams);
 
     Info<< "\nStarting time loop\n" << endl;
+
+    // Under mpirun: the master's log written once per step, not per line
+    parallelLog log(Pstream::parRun());
 
     while (loadSteps.loop())
     {

@@ -217,6 +217,7 @@ void Foam::loadStepControl::stop(const string& why)
     }
 
     printTimes(false);
+    Info<< flush;
     FatalErrorInFunction
         << why.c_str() << nl
         << (converged ? "Wrote" : "Nothing written: the start time holds")
