@@ -10,11 +10,13 @@ License
     under the GNU General Public License version 3 or later.
 Description
     Unit test of parallelLog (src/beamContact/parallelLog): std::cout is
-    pointed at a string buffer, the stand-in for the terminal. A parallel
+    pointed at a string buffer, the stand-in for the terminal (std::cerr
+    at another). A parallel
     log holds lines (OpenFOAM's nl) until a flush (endl) writes them in
     one piece, writes a line end at once when a second has passed since
     its last piece, writes what is left and restores std::cout when it
-    goes; a serial one leaves std::cout alone. Exact comparison of the
+    goes, and writes them before anything written to std::cerr (a
+    FatalError's message); a serial one leaves both streams alone. Exact comparison of the
     characters and of the number of pieces.
 
 \*---------------------------------------------------------------------------*/
@@ -129,11 +131,33 @@ TEST_CASE("parallelLog writes a line a second after its last piece", "[parallelL
 }
 
 
-TEST_CASE("parallelLog of a serial run leaves std::cout alone", "[parallelLog]")
+TEST_CASE("parallelLog writes its text before an error", "[parallelLog]")
 {
     redirected out;
+    std::stringbuf errors;
+    std::streambuf* const original = std::cerr.rdbuf(&errors);
+    {
+        parallelLog log(true);
+        Sout<< "    Newton iteration 1" << nl;
+        CHECK(out.terminal.str().empty());
+
+        // (a FatalError writes to Perr, then MPI_Abort writes no more)
+        Perr<< "--> FOAM FATAL ERROR:" << endl;
+        CHECK(out.terminal.str() == "    Newton iteration 1\n");
+        CHECK(errors.str() == "--> FOAM FATAL ERROR:\n");
+    }
+    CHECK(std::cerr.rdbuf() == &errors);
+    std::cerr.rdbuf(original);
+}
+
+
+TEST_CASE("parallelLog of a serial run leaves the streams alone", "[parallelLog]")
+{
+    redirected out;
+    std::streambuf* const originalError = std::cerr.rdbuf();
     parallelLog log(false);
     CHECK(std::cout.rdbuf() == &out.terminal);
+    CHECK(std::cerr.rdbuf() == originalError);
     Sout<< "Time = 0.1" << nl;
     CHECK(out.terminal.str() == "Time = 0.1\n");
 }

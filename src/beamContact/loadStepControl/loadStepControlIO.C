@@ -217,7 +217,6 @@ void Foam::loadStepControl::stop(const string& why)
     }
 
     printTimes(false);
-    Info<< flush;
     FatalErrorInFunction
         << why.c_str() << nl
         << (converged ? "Wrote" : "Nothing written: the start time holds")

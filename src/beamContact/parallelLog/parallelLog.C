@@ -65,6 +65,37 @@ int Foam::parallelLog::sync()
 }
 
 
+std::streamsize Foam::parallelLog::errorStream::xsputn
+(
+    const char* s,
+    std::streamsize n
+)
+{
+    log_.writeText();
+    return sink_->sputn(s, n);
+}
+
+
+Foam::parallelLog::int_type Foam::parallelLog::errorStream::overflow
+(
+    int_type c
+)
+{
+    log_.writeText();
+    return
+        traits_type::eq_int_type(c, traits_type::eof())
+      ? traits_type::not_eof(c)
+      : sink_->sputc(traits_type::to_char_type(c));
+}
+
+
+int Foam::parallelLog::errorStream::sync()
+{
+    log_.writeText();
+    return sink_->pubsync();
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::parallelLog::parallelLog(const bool parallel)
@@ -76,6 +107,8 @@ Foam::parallelLog::parallelLog(const bool parallel)
     {
         std::cout.flush();
         sink_ = std::cout.rdbuf(this);
+        error_.reset(new errorStream(*this, std::cerr.rdbuf()));
+        std::cerr.rdbuf(error_.get());
     }
 }
 
@@ -88,6 +121,7 @@ Foam::parallelLog::~parallelLog()
     {
         sync();
         std::cout.rdbuf(sink_);
+        std::cerr.rdbuf(error_->sink());
     }
 }
 

@@ -26,10 +26,12 @@ Description
 
     While the object lives, std::cout (OpenFOAM's Info, Sout and Pout)
     writes to its buffer; it writes what is left and restores the stream
-    when it goes. A serial run keeps the stream as it is. A FatalError
-    inside a parallel run ends it with MPI_Abort, which writes nothing
-    more: what the log held since the last flush is lost (the run's own
-    stop flushes its last lines first).
+    when it goes. Whatever is written to std::cerr (Perr: warnings and
+    errors) writes the log's text first: a FatalError, which ends a
+    parallel run with MPI_Abort (that writes nothing more), loses none of
+    the log's last lines (mpirun forwards the two streams apart, so in a
+    file of both they may come after the message). A serial run keeps
+    both streams as they are.
 
 SourceFiles
     parallelLog.C
@@ -40,6 +42,7 @@ SourceFiles
 #define parallelLog_H
 
 #include <chrono>
+#include <memory>
 #include <streambuf>
 #include <string>
 
@@ -56,6 +59,39 @@ class parallelLog
 :
     public std::streambuf
 {
+    // Private Classes
+
+        //- The buffer of std::cerr: the log's text first, then the error
+        class errorStream
+        :
+            public std::streambuf
+        {
+            parallelLog& log_;
+
+            std::streambuf* sink_;
+
+            std::streamsize xsputn(const char* s, std::streamsize n)
+                override;
+
+            int_type overflow(int_type c) override;
+
+            int sync() override;
+
+        public:
+
+            errorStream(parallelLog& log, std::streambuf* sink)
+            :
+                log_(log),
+                sink_(sink)
+            {}
+
+            std::streambuf* sink() const
+            {
+                return sink_;
+            }
+        };
+
+
     // Private Data
 
         //- The stream buffer of std::cout replaced (null: a serial run)
@@ -66,6 +102,9 @@ class parallelLog
 
         //- When the last piece was written
         std::chrono::steady_clock::time_point written_;
+
+        //- std::cerr's buffer while this object lives (a parallel run)
+        std::unique_ptr<errorStream> error_;
 
 
     // Private Member Functions
@@ -89,7 +128,7 @@ public:
     // Constructors
 
         //- Construct from whether the run is parallel: then std::cout
-        //  writes through this object
+        //  writes through this object, std::cerr after it
         explicit parallelLog(const bool parallel);
 
         //- No copy construct
