@@ -120,7 +120,8 @@ void Foam::beamModel::writeReactions()
 void Foam::beamModel::writeStep()
 {
     // The files are written once, by the master, which holds the state of
-    // every beam (the faces of the converged state: beamModel::assemble)
+    // every beam (the faces of the converged state: beamModel::assemble);
+    // the rows of contacts.dat are built on the last rank meanwhile
     if (Pstream::master())
     {
         writeEnds();
@@ -136,7 +137,7 @@ void Foam::beamModel::writeStep()
         integrator_->writeStep(mesh_.time(), contactEnergy);
     }
 
-    if (contactOutput_.valid() && Pstream::master())
+    if (contactOutput_.valid())
     {
         contactOutput_->writeStep(mesh_.time());
     }

@@ -12,7 +12,10 @@ License
 
 #include "parallelLog.H"
 
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <iostream>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -24,10 +27,31 @@ int Foam::parallelLog::writeText()
     {
         return 0;
     }
-    const std::streamsize n = text_.size();
-    const bool complete = sink_->sputn(text_.data(), n) == n;
+    // Straight to the file descriptor, in one piece: the C library writes
+    // a terminal's output in pieces of its buffer (1 kB), each a system
+    // call of some 30 us under mpirun (anything written past std::cout
+    // first)
+    sink_->pubsync();
+    std::fflush(stdout);
+    const char* s = text_.data();
+    std::size_t n = text_.size();
+    while (n)
+    {
+        const ssize_t k = ::write(fd_, s, n);
+        if (k < 0 && errno == EINTR)
+        {
+            continue;
+        }
+        if (k <= 0)
+        {
+            text_.clear();
+            return -1;
+        }
+        s += k;
+        n -= std::size_t(k);
+    }
     text_.clear();
-    return complete ? 0 : -1;
+    return 0;
 }
 
 
@@ -41,7 +65,6 @@ std::streamsize Foam::parallelLog::xsputn(const char* s, std::streamsize n)
     )
     {
         writeText();
-        sink_->pubsync();
     }
     return n;
 }
@@ -60,8 +83,7 @@ Foam::parallelLog::int_type Foam::parallelLog::overflow(int_type c)
 
 int Foam::parallelLog::sync()
 {
-    const int status = writeText();
-    return sink_->pubsync() == 0 ? status : -1;
+    return writeText();
 }
 
 
@@ -98,9 +120,10 @@ int Foam::parallelLog::errorStream::sync()
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::parallelLog::parallelLog(const bool parallel)
+Foam::parallelLog::parallelLog(const bool parallel, const int fd)
 :
     sink_(nullptr),
+    fd_(fd),
     written_(std::chrono::steady_clock::now())
 {
     if (parallel)

@@ -16,13 +16,16 @@ Description
     The log of a parallel run written as a serial run's log to a file is:
     in pieces at each flush (OpenFOAM's endl, once per time step), and at
     the end of a line once a second has passed since the last piece, so
-    that slow iterations still show as they come.
+    that slow iterations still show as they come; each piece is one
+    system call on the file descriptor.
 
     Under mpirun the standard output of every rank is a pseudo-terminal,
-    which the C library buffers by lines: every line of the log was a
-    system call and a wake-up of mpirun's output forwarding, which on a
-    machine with as many ranks as cores takes the time from a rank. The
-    20 x 20 net on 2 ranks wrote 8782 pieces; now one per step.
+    which the C library buffers by lines and writes in pieces of at most
+    1 kB: every line of the log was a system call (some 30 us) and a
+    wake-up of mpirun's output forwarding, which on a machine with as many
+    ranks as cores takes the time from a rank, while the others wait for
+    the master at the next step. The 20 x 20 net on 2 ranks wrote 8782
+    pieces; now one per step.
 
     While the object lives, std::cout (OpenFOAM's Info, Sout and Pout)
     writes to its buffer; it writes what is left and restores the stream
@@ -97,6 +100,9 @@ class parallelLog
         //- The stream buffer of std::cout replaced (null: a serial run)
         std::streambuf* sink_;
 
+        //- The file descriptor written to (standard output)
+        int fd_;
+
         //- The text not yet written
         std::string text_;
 
@@ -128,8 +134,9 @@ public:
     // Constructors
 
         //- Construct from whether the run is parallel: then std::cout
-        //  writes through this object, std::cerr after it
-        explicit parallelLog(const bool parallel);
+        //  writes through this object to the file descriptor fd,
+        //  std::cerr after it
+        explicit parallelLog(const bool parallel, const int fd = 1);
 
         //- No copy construct
         parallelLog(const parallelLog&) = delete;

@@ -11,6 +11,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactOutput.H"
+#include "IPstream.H"
+#include "OPstream.H"
 #include "contactTable.H"
 #include "postProcessingFile.H"
 #include "OSspecific.H"
@@ -36,6 +38,38 @@ Foam::contactOutput::contactOutput
 
 void Foam::contactOutput::writeStep(const Time& runTime)
 {
+    // The rows are built on the last rank (every rank holds every
+    // contact), which sends them to the master: in a parallel run the
+    // master writes its other tables meanwhile
+    const label builder = Pstream::nProcs() - 1;
+    contactTable rows(noGap_);
+    if (Pstream::myProcNo() == builder)
+    {
+        for (const contactKind& k : kinds_)
+        {
+            k.writeRows(runTime, rows);
+        }
+        if (!Pstream::master())
+        {
+            OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
+            os  << rows.nActive << rows.minGap << rows.maxForce << rows.updates
+                << rows.maxTangential << string(rows.text());
+            return;
+        }
+    }
+    else if (Pstream::master())
+    {
+        IPstream is(Pstream::commsTypes::scheduled, builder);
+        string text;
+        is  >> rows.nActive >> rows.minGap >> rows.maxForce >> rows.updates
+            >> rows.maxTangential >> text;
+        rows.setText(text);
+    }
+    else
+    {
+        return;
+    }
+
     if (!contactsFile_.valid())
     {
         contactsFile_ = postProcessingFile
@@ -61,11 +95,6 @@ void Foam::contactOutput::writeStep(const Time& runTime)
         );
     }
 
-    contactTable rows(noGap_);
-    for (const contactKind& k : kinds_)
-    {
-        k.writeRows(runTime, rows);
-    }
     OFstream& os = contactsFile_();
     rows.writeTo(os);
     os.flush();

@@ -22,6 +22,12 @@ Description
     line contact with at that time (its contacts with that partner only:
     the forces that integrate to the pair's force).
 
+    In a parallel run the rows of contacts.dat are built on the last rank
+    (the state of every contact is on every rank) and sent to the master,
+    which writes the files and its other tables meanwhile: the rows of the
+    20 x 20 net are 26 MB, a sixth of a second of the master's time that
+    the other ranks waited for.
+
 SourceFiles
     contactOutput.C
 
@@ -97,6 +103,8 @@ public:
         }
 
         //- Append the active contacts and the summary line of the step
+        //- (called on every rank: the last builds the rows, the master
+        //- writes them)
         void writeStep(const Time& runTime);
 
         //- Write postProcessing/lineForce/<time>/<beam>.dat (cases with

@@ -118,6 +118,18 @@ public:
                 << label(slip) << '\n';
         }
 
+        //- The rows so far
+        const std::string& text() const
+        {
+            return s_;
+        }
+
+        //- Set the rows (those built on another rank)
+        void setText(const std::string& text)
+        {
+            s_ = text;
+        }
+
         //- Write the rows so far to os and start again
         void writeTo(OFstream& os)
         {
