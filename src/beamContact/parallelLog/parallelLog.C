@@ -13,7 +13,6 @@ License
 #include "parallelLog.H"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <unistd.h>
 #include <iostream>
@@ -29,10 +28,9 @@ int Foam::parallelLog::writeText()
     }
     // Straight to the file descriptor, in one piece: the C library writes
     // a terminal's output in pieces of its buffer (1 kB), each a system
-    // call of some 30 us under mpirun (anything written past std::cout
-    // first)
+    // call of some 30 us under mpirun (anything written past std::cout,
+    // to the C library's stdout, first: its pubsync is fflush)
     sink_->pubsync();
-    std::fflush(stdout);
     const char* s = text_.data();
     std::size_t n = text_.size();
     while (n)
