@@ -17,6 +17,7 @@ License
 #include "IFstream.H"
 #include "wallPolyPatch.H"
 #include "OSspecific.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -195,7 +196,10 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 :
     fvPatchVectorField(p, iF),
     entryName_(),
-    function_()
+    function_(),
+    functionText_(),
+    functionTextPrecision_(0),
+    functionTextIndent_(0)
 {}
 
 
@@ -211,7 +215,10 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 :
     fvPatchVectorField(p, iF, dict, false),
     entryName_(entryName),
-    function_()
+    function_(),
+    functionText_(),
+    functionTextPrecision_(0),
+    functionTextIndent_(0)
 {
     checkInput(dict, r, keywords);
 
@@ -242,7 +249,10 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 :
     fvPatchVectorField(ptf, p, iF, mapper),
     entryName_(ptf.entryName_),
-    function_(ptf.function_.clone())
+    function_(ptf.function_.clone()),
+    functionText_(),
+    functionTextPrecision_(0),
+    functionTextIndent_(0)
 {}
 
 
@@ -253,7 +263,10 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 :
     fvPatchVectorField(ptf),
     entryName_(ptf.entryName_),
-    function_(ptf.function_.clone())
+    function_(ptf.function_.clone()),
+    functionText_(),
+    functionTextPrecision_(0),
+    functionTextIndent_(0)
 {}
 
 
@@ -265,7 +278,10 @@ Foam::beamEndFvPatchVectorField::beamEndFvPatchVectorField
 :
     fvPatchVectorField(ptf, iF),
     entryName_(ptf.entryName_),
-    function_(ptf.function_.clone())
+    function_(ptf.function_.clone()),
+    functionText_(),
+    functionTextPrecision_(0),
+    functionTextIndent_(0)
 {}
 
 
@@ -297,7 +313,26 @@ Foam::vector Foam::beamEndFvPatchVectorField::function(const scalar t) const
 void Foam::beamEndFvPatchVectorField::write(Ostream& os) const
 {
     fvPatchVectorField::write(os);
-    if (function_.valid())
+    if (function_.valid() && os.format() == IOstream::ASCII)
+    {
+        if
+        (
+            functionText_.empty()
+         || functionTextPrecision_ != label(os.precision())
+         || functionTextIndent_ != label(os.indentLevel())
+        )
+        {
+            OStringStream text(IOstream::ASCII);
+            text.precision(os.precision());
+            text.indentLevel() = os.indentLevel();
+            function_->writeData(text);
+            functionText_ = text.str();
+            functionTextPrecision_ = os.precision();
+            functionTextIndent_ = os.indentLevel();
+        }
+        os.writeQuoted(functionText_, false);
+    }
+    else if (function_.valid())
     {
         function_->writeData(os);
     }

@@ -106,6 +106,15 @@ private:
         //- Prescribed value or load as a function of time
         autoPtr<Function1<vector>> function_;
 
+        //- The function's entry as last written in ASCII, and the
+        //- precision and indentation it was written with: the function
+        //- does not change during a run, and a table of many rows costs
+        //- more to format than the rest of the patch (written again only
+        //- when the stream's settings differ)
+        mutable std::string functionText_;
+        mutable label functionTextPrecision_;
+        mutable label functionTextIndent_;
+
 
     // Private Member Functions
 
