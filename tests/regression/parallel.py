@@ -7,7 +7,9 @@ beamContactFoam -parallel) against the serial run of the same case:
   parallelFeatures.py),
   twistTwoBeams8pi to t = 0.5 (line contact, one beam per rank), the
   seven-wire strand on 2 and 3 ranks (line contact, 7 beams), two cables
-  on the seabed (surface contact, one per rank) and two hairpins
+  on the seabed (surface contact, one per rank; also with the seabed a
+  triangulation, type triSurface, and two drums, type cylinder, one per
+  cable: these two with blockLU gathered only, see there) and two hairpins
   (self-contact, one per rank, to t = 1.8: in contact from 1.67), and the
   tutorial tutorials/parallel/net20x20 to t = 0.1, each to the end of
   its (shortened) run; each also with linearSolver schurComplement (the
@@ -215,11 +217,76 @@ run_case("twistTwoBeams8pi", "lineContact/twistTwoBeams8pi", "twist8pi",
 run_case("sevenWireStrand", "strands/sevenWireStrand", "strand", [2, 3],
          "1")
 
-# Surface contact: two cables on the seabed, one per rank
-run_case("cableOnSeabed x 2", "surfaceContact/cableOnSeabed", "seabed",
-         [2], "0.3", [("system/controlDict", "endTime", "0.3")],
-         lambda c: duplicate_beam(c, "cable", "cable2", "start",
-                                  (0, 5, 0)))
+# Surface contact: two cables on the seabed, one per rank; the seabed as
+# a plane, and with the gathered blockLU (the results of the serial run to
+# the last bit) as a triangulation of it (triSurface: four triangles whose
+# shared edges do not pass under the cables) and as two drums (cylinders
+# of radius 1000 m whose top lines lie under the cables: one surface per
+# cable, so that each rank has the contacts of one surface only). Not with
+# schurComplement: the first step of this case (37 Newton iterations, the
+# residual rising and falling by 100 times) amplifies the round-off of
+# another elimination order, and on the triangulated seabed the serial
+# run with sparseLU differs from the one with blockLU by 3.2e-5 of the
+# step's first residual, schurComplement by 3.5e-5 (the converged states
+# within 1.2e-13; on the drums schurComplement's contacts.dat numbers
+# 2.4e-10 of their columns' largest; measured 2026-12-24)
+def two_cables(case, surface=None):
+    duplicate_beam(case, "cable", "cable2", "start", (0, 5, 0))
+    if surface is None:
+        return
+    path = os.path.join(case, "constant", "beamProperties")
+    with open(path) as f:
+        text = f.read()
+    m = re.search(r"\n\s*seabed\s*\{", text)
+    end = pc.block_end(text, m.end() - 1)
+    block = text[m.start():end]
+    plane = (r"type\s+plane;\s*point\s+\(0 0 0\);\s*normal\s+\(0 0 1\);"
+             r"(\s*//[^\n]*)?")
+    if surface == "triSurface":
+        block, n = re.subn(plane, 'type triSurface; file "seabed.stl";',
+                           block)
+    else:
+        drums = []
+        for name, y, beam in (("drum", 0, "cable"), ("drum2", 5, "cable2")):
+            b, n = re.subn(plane, "type cylinder; point (0 %d -1000); axis"
+                           " (1 0 0); radius 1000;" % y, block)
+            b = b.replace("seabed", name, 1).replace("beams       all;",
+                                                      "beams (%s);" % beam)
+            drums.append(b)
+        block = "".join(drums)
+    assert n == 1, "no seabed plane in %s" % path
+    with open(path, "w") as f:
+        f.write(text[:m.start()] + block + text[end:])
+    if surface == "triSurface":
+        stl = os.path.join(case, "constant", "triSurface", "seabed.stl")
+        os.makedirs(os.path.dirname(stl))
+        p = [(-20, -20), (100, -20), (100, 2.5), (-20, 2.5), (100, 25),
+             (-20, 25)]
+        with open(stl, "w") as f:
+            f.write("solid seabed\n")
+            for tri in ((0, 1, 2), (0, 2, 3), (3, 2, 4), (3, 4, 5)):
+                f.write("  facet normal 0 0 1\n    outer loop\n")
+                for k in tri:
+                    f.write("      vertex %r %r 0\n" % p[k])
+                f.write("    endloop\n  endfacet\n")
+            f.write("endsolid seabed\n")
+
+
+for label, name, surface in [
+        ("cableOnSeabed x 2", "seabed", None),
+        ("cableOnSeabed x 2, triSurface", "seabedSTL", "triSurface"),
+        ("cableOnSeabed x 2, cylinders", "seabedDrum", "cylinder")]:
+    serial, par = pc.run_case(check, label, "surfaceContact/cableOnSeabed",
+                              name, [2], "0.3",
+                              [("system/controlDict", "endTime", "0.3")],
+                              functools.partial(two_cables, surface=surface),
+                              schur=surface is None)
+    rows = bc.contacts(par)
+    cables = {b: sum(1 for r in rows if r["beamA"] == b)
+              for b in ("cable", "cable2")}
+    check(all(cables.values()) and sum(cables.values()) == len(rows),
+          "%s: contact rows of both cables (cable on rank 0: %d, cable2 on"
+          " rank 1: %d)" % (label, cables["cable"], cables["cable2"]))
 
 
 # Self-contact: two hairpins, one per rank
