@@ -9,12 +9,15 @@ License
     This file is part of beamContact, built on OpenFOAM, and is distributed
     under the GNU General Public License version 3 or later.
 Description
-    Unit test of the row updates of blockLU (denseBlocks): the AVX2 kernel
+    Unit test of the 6x6 block arithmetic of blockLU (denseBlocks). The
+    row updates: the AVX2 kernel
     (where the processor has AVX2 and FMA) gives the portable kernel's
     blocks within 1e-14 of their largest entry (the same products, fused
     multiply-adds instead of rounded products), on random factor rows with
     scattered target slots; the portable kernel equals C - L U summed in
-    long double within 1e-14.
+    long double within 1e-14. The block product: each entry the dot
+    product summed in the order k = 0 .. 5 (bitwise), within 1e-15 of the
+    long double sum.
 
 \*---------------------------------------------------------------------------*/
 
@@ -116,6 +119,47 @@ TEST_CASE("blockLU row updates: AVX2 and portable kernels agree", "[blockLU]")
             denseBlocks::rowUpdateKernel() == &denseBlocks::rowUpdatePortable
         );
     }
+}
+
+
+TEST_CASE("blockLU block product: the dot products' order", "[blockLU]")
+{
+    Random rnd(12);
+    scalar A[36], B[36], C[36];
+    for (scalar& v : A)
+    {
+        v = 2*rnd.sample01<scalar>() - 1;
+    }
+    for (scalar& v : B)
+    {
+        v = 2*rnd.sample01<scalar>() - 1;
+    }
+    denseBlocks::multiply(A, B, C);
+
+    // Each entry the dot product of a row of A and a column of B summed
+    // in the order k = 0 .. 5 (bitwise), and within 1e-15 of the sum in
+    // long double
+    scalar differenceDot = 0, differenceLong = 0;
+    for (int i = 0; i < 6; ++i)
+    {
+        for (int j = 0; j < 6; ++j)
+        {
+            scalar s = 0;
+            long double l = 0;
+            for (int k = 0; k < 6; ++k)
+            {
+                s += A[6*i + k]*B[6*k + j];
+                l += static_cast<long double>(A[6*i + k])*B[6*k + j];
+            }
+            differenceDot = std::max(differenceDot, std::abs(C[6*i + j] - s));
+            differenceLong =
+                std::max(differenceLong, std::abs(C[6*i + j] - scalar(l)));
+        }
+    }
+    INFO("against the dot products " << differenceDot << ", long double "
+        << differenceLong);
+    CHECK(differenceDot == 0);
+    CHECK(differenceLong < 1e-15);
 }
 
 

@@ -33,19 +33,25 @@ namespace Foam
 namespace denseBlocks
 {
 
-    //- C = A B for row-major 6x6 blocks
+    //- C = A B for row-major 6x6 blocks. A row of C is accumulated over k
+    //- in a local array, the six columns at once (vectorised; each entry
+    //- sums its products in the order k = 0 .. 5, as a dot product would)
     inline void multiply(const scalar* A, const scalar* B, scalar* C)
     {
         for (int i = 0; i < 6; ++i)
         {
+            scalar c[6] = {0, 0, 0, 0, 0, 0};
+            for (int k = 0; k < 6; ++k)
+            {
+                const scalar a = A[6*i + k];
+                for (int j = 0; j < 6; ++j)
+                {
+                    c[j] += a*B[6*k + j];
+                }
+            }
             for (int j = 0; j < 6; ++j)
             {
-                scalar s = 0;
-                for (int k = 0; k < 6; ++k)
-                {
-                    s += A[6*i + k]*B[6*k + j];
-                }
-                C[6*i + j] = s;
+                C[6*i + j] = c[j];
             }
         }
     }
