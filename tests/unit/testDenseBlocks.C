@@ -15,7 +15,9 @@ Description
     blocks within 1e-14 of their largest entry (the same products, fused
     multiply-adds instead of rounded products), on random factor rows with
     scattered target slots; the portable kernel equals C - L U summed in
-    long double within 1e-14. The block product: each entry the dot
+    long double within 1e-14; the AVX-512 kernel (where the processor has
+    it) gives the AVX2 kernel's to the last bit, and leaves the slots
+    around its targets as they were. The block product: each entry the dot
     product summed in the order k = 0 .. 5 (bitwise), within 1e-15 of the
     long double sum.
 
@@ -109,7 +111,32 @@ TEST_CASE("blockLU row updates: AVX2 and portable kernels agree", "[blockLU]")
         const scalar d = largestDifference(avx2, portable);
         INFO("AVX2 against portable: " << d);
         CHECK(d < 1e-14);
-        CHECK(denseBlocks::rowUpdateKernel() == &denseBlocks::rowUpdateAvx2);
+        if (__builtin_cpu_supports("avx512f"))
+        {
+            // The same products in the same order: bitwise the same, and
+            // the targets' neighbours (the slots between them) untouched
+            scalarList avx512(values);
+            denseBlocks::rowUpdateAvx512
+            (
+                L, avx512.data(), cols.cdata(), slotOfColumn.cdata(), begin,
+                end
+            );
+            INFO("AVX-512 against AVX2: " << largestDifference(avx512, avx2));
+            CHECK(largestDifference(avx512, avx2) == 0);
+            CHECK
+            (
+                denseBlocks::rowUpdateKernel()
+             == &denseBlocks::rowUpdateAvx512
+            );
+        }
+        else
+        {
+            WARN("no AVX-512 here: its kernel is not tested");
+            CHECK
+            (
+                denseBlocks::rowUpdateKernel() == &denseBlocks::rowUpdateAvx2
+            );
+        }
     }
     else
     {

@@ -204,8 +204,13 @@ namespace denseBlocks
     //- processor has them
     rowUpdateFunction rowUpdateAvx2;
 
-    //- The row update for this processor: rowUpdateAvx2 where it can run,
-    //- else rowUpdatePortable
+    //- The row update with AVX-512: a row of U in one register (six of
+    //- its eight lanes), the products of rowUpdateAvx2 in its order
+    //- (bitwise the same); only where the processor has AVX-512F
+    rowUpdateFunction rowUpdateAvx512;
+
+    //- The row update for this processor: rowUpdateAvx512 where it can
+    //- run, else rowUpdateAvx2 where it can, else rowUpdatePortable
     rowUpdate rowUpdateKernel();
 
 } // End namespace denseBlocks
