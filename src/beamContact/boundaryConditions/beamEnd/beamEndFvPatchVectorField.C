@@ -310,27 +310,36 @@ Foam::vector Foam::beamEndFvPatchVectorField::function(const scalar t) const
 }
 
 
+const std::string& Foam::beamEndFvPatchVectorField::functionText
+(
+    const Ostream& os
+) const
+{
+    if
+    (
+        functionText_.empty()
+     || functionTextPrecision_ != label(os.precision())
+     || functionTextIndent_ != label(os.indentLevel())
+    )
+    {
+        OStringStream text(IOstream::ASCII);
+        text.precision(os.precision());
+        text.indentLevel() = os.indentLevel();
+        function_->writeData(text);
+        functionText_ = text.str();
+        functionTextPrecision_ = os.precision();
+        functionTextIndent_ = os.indentLevel();
+    }
+    return functionText_;
+}
+
+
 void Foam::beamEndFvPatchVectorField::write(Ostream& os) const
 {
     fvPatchVectorField::write(os);
     if (function_.valid() && os.format() == IOstream::ASCII)
     {
-        if
-        (
-            functionText_.empty()
-         || functionTextPrecision_ != label(os.precision())
-         || functionTextIndent_ != label(os.indentLevel())
-        )
-        {
-            OStringStream text(IOstream::ASCII);
-            text.precision(os.precision());
-            text.indentLevel() = os.indentLevel();
-            function_->writeData(text);
-            functionText_ = text.str();
-            functionTextPrecision_ = os.precision();
-            functionTextIndent_ = os.indentLevel();
-        }
-        os.writeQuoted(functionText_, false);
+        os.writeQuoted(functionText(os), false);
     }
     else if (function_.valid())
     {

@@ -106,11 +106,8 @@ private:
         //- Prescribed value or load as a function of time
         autoPtr<Function1<vector>> function_;
 
-        //- The function's entry as last written in ASCII, and the
-        //- precision and indentation it was written with: the function
-        //- does not change during a run, and a table of many rows costs
-        //- more to format than the rest of the patch (written again only
-        //- when the stream's settings differ)
+        //- The function's entry as last formatted in ASCII, and the
+        //- precision and indentation it was formatted with (functionText)
         mutable std::string functionText_;
         mutable label functionTextPrecision_;
         mutable label functionTextIndent_;
@@ -120,6 +117,14 @@ private:
 
         //- The registered condition types and their roles
         static HashTable<role>& conditions();
+
+        //- The function's entry as os writes it in ASCII: formatted once
+        //- and kept, again only where os has another precision or
+        //- indentation (the function does not change during a run, and a
+        //- table of many rows, as the nets' paths, costs more to format
+        //- than the rest of the patch; it is written at every write time
+        //- for every patch on every rank)
+        const std::string& functionText(const Ostream& os) const;
 
         //- Check the dictionary keywords and the field of this condition
         void checkInput

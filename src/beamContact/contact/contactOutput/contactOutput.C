@@ -52,18 +52,14 @@ void Foam::contactOutput::writeStep(const Time& runTime)
         if (!Pstream::master())
         {
             OPstream os(Pstream::commsTypes::scheduled, Pstream::masterNo());
-            os  << rows.nActive << rows.minGap << rows.maxForce << rows.updates
-                << rows.maxTangential << string(rows.text());
+            rows.send(os);
             return;
         }
     }
     else if (Pstream::master())
     {
         IPstream is(Pstream::commsTypes::scheduled, builder);
-        string text;
-        is  >> rows.nActive >> rows.minGap >> rows.maxForce >> rows.updates
-            >> rows.maxTangential >> text;
-        rows.setText(text);
+        rows.receive(is);
     }
     else
     {

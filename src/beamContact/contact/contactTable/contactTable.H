@@ -118,16 +118,21 @@ public:
                 << label(slip) << '\n';
         }
 
-        //- The rows so far
-        const std::string& text() const
+        //- Send the summary and the rows so far to another rank (a
+        //- Pstream: the rows built on one rank, written on another)
+        void send(Ostream& os) const
         {
-            return s_;
+            os  << nActive << minGap << maxForce << updates << maxTangential;
+            os.writeQuoted(s_, true);
         }
 
-        //- Set the rows (those built on another rank)
-        void setText(const std::string& text)
+        //- Receive what send() sent, in place of the summary and rows
+        void receive(Istream& is)
         {
-            s_ = text;
+            string rows;
+            is  >> nActive >> minGap >> maxForce >> updates >> maxTangential
+                >> rows;
+            s_.swap(rows);
         }
 
         //- Write the rows so far to os and start again
