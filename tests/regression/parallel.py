@@ -41,7 +41,9 @@ beamContactFoam -parallel) against the serial run of the same case:
 - net5x5: reconstructPar gives W, Theta and the points of the serial run
   (1e-10 of the largest value); a restart of the decomposed run from
   t = 0.5 reproduces the straight parallel run at t = 1 (beamState
-  within 1e-8, the issue's tolerance), also with schurComplement;
+  within 1e-8, the issue's tolerance), also with schurComplement; the
+  restart state (uniform/beamState, contactState) is written once, by
+  the master, and the reconstructed case's holds every beam;
   foamToVTK runs on the reconstructed case, and foamToVTK -parallel on
   the decomposed one gives its cells, points and W (float32, 1e-6). The
   schurComplement run
@@ -116,6 +118,17 @@ worst = max([worst] + [abs(p - q) for u, v in zip(pa, pb)
 check(rc == 0 and len(pa) == len(pb) and worst <= TOL,
       "net5x5: reconstructPar exit %d, W, Theta, points at t = 1 within"
       " %.1e of the serial run (<= %g)" % (rc, worst, TOL))
+
+# The restart state once per written time: the master's (processor0),
+# which reconstructPar copies to the case whole (every beam)
+copies = [name for p in (0, 1) for name in ("beamState", "contactState")
+          if os.path.exists(os.path.join(par, "processor%d" % p, "1",
+                                         "uniform", name))]
+d = state_difference(state(serial, "1"), state(par, "1"))
+check(copies == ["beamState", "contactState"] and d <= TOL,
+      "net5x5: uniform/beamState and contactState written by the master"
+      " only (found %s), the reconstructed beamState that of every beam"
+      " within %.1e of the serial one (<= %g)" % (copies, d, TOL))
 with open(os.path.join(par, "log.foamToVTK"), "w") as f:
     rc = subprocess.call(["foamToVTK", "-case", par, "-latestTime"],
                          stdout=f, stderr=subprocess.STDOUT)
@@ -172,8 +185,8 @@ check(rcS == 0 and rcP == 0 and same and nS == 510 and worst <= 1e-6,
 # Restart of the decomposed run from t = 0.5
 restart = pc.restart_case(par, "parallel_net5x5_restart", "0.5")
 bc.run_parallel(restart, 2, log="log.restart", mesh=False)
-d = state_difference(state(par + "/processor1", "1"),
-                     state(restart + "/processor1", "1"))
+d = state_difference(state(par + "/processor0", "1"),
+                     state(restart + "/processor0", "1"))
 check(d <= 1e-8, "net5x5: restart of the decomposed run from t = 0.5 ="
       " straight parallel run at t = 1 within %.1e (<= 1e-8)" % d)
 
@@ -201,9 +214,8 @@ check(m is not None and 1 <= int(m.group(1)) < 50
 # of a step before to go by (the straight run's had one)
 restart = pc.restart_case(schur5, "parallel_net5x5_schur_restart", "0.5")
 bc.run_parallel(restart, 2, log="log.restart", mesh=False)
-d = max(state_difference(state(schur5 + "/processor%d" % p, "1"),
-                         state(restart + "/processor%d" % p, "1"))
-        for p in (0, 1))
+d = state_difference(state(schur5 + "/processor0", "1"),
+                     state(restart + "/processor0", "1"))
 check(d <= 1e-8, "net5x5, schurComplement: restart of the decomposed run"
       " from t = 0.5 = straight parallel run at t = 1 within %.1e (<= 1e-8)"
       % d)

@@ -42,7 +42,7 @@ Omega of the processors (1e-10).
   eps_T 2e5 N/m^2), one per rank, to t = 0.5: the run = serial, contact
   rows of both cables, some sliding and some sticking; the decomposed run
   restarted at t = 0.3 = the straight parallel run at 0.5 (beamState,
-  uniform/contactState of the processors within 1e-8).
+  uniform/contactState (the master's) within 1e-8).
 Each rank adds the rows of its own cells of every pair, in the order of
 the pairs, so each row is summed as in the serial run: every difference
 above is 0. (With a pair added by one rank into the other's rows, as
@@ -117,8 +117,8 @@ bc.run_parallel(restart, 2, log="log.restart", mesh=False)
 d = {f: pc.field_difference(pc.processor_field(par, "0.03", f),
                             pc.processor_field(restart, "0.03", f))
      for f in ("W", "U")}
-d["state"] = pc.state_difference(pc.state(par + "/processor1", "0.03"),
-                                 pc.state(restart + "/processor1", "0.03"))
+d["state"] = pc.state_difference(pc.state(par + "/processor0", "0.03"),
+                                 pc.state(restart + "/processor0", "0.03"))
 _, ra = bc.per_step(par, "energy.dat")
 _, rb = bc.per_step(restart, "energy.dat", "0.015")
 ra = [[float(x) for x in r] for r in ra if float(r[0]) > 0.015]
@@ -231,16 +231,21 @@ check(labels == ["0"]*13 + ["1"]*13 + ["2"]*13 and written
 restart = pc.restart_case(par, "parallel_stickSlip_restart", "1.75")
 bc.run_parallel(restart, 3, log="log.restart", mesh=False)
 worst = 0.0
-for proc in ("processor0", "processor1", "processor2"):
-    a = numbers(os.path.join(par, proc, "5", "uniform", "contactState"))
-    b = numbers(os.path.join(restart, proc, "5", "uniform", "contactState"))
-    c = numbers(os.path.join(serial, "5", "uniform", "contactState"))
-    worst = max(worst, entries_difference(a, b), entries_difference(c, b))
+for case in (par, restart):
+    for proc in ("processor1", "processor2"):
+        worst = max(worst, float(os.path.exists(os.path.join(
+            case, proc, "5", "uniform", "contactState")))*1e300)
+a = numbers(os.path.join(par, "processor0", "5", "uniform", "contactState"))
+b = numbers(os.path.join(restart, "processor0", "5", "uniform",
+                         "contactState"))
+c = numbers(os.path.join(serial, "5", "uniform", "contactState"))
+worst = max(worst, entries_difference(a, b), entries_difference(c, b))
 d = pc.state_difference(pc.state(par + "/processor0", "5"),
                         pc.state(restart + "/processor0", "5"))
 check(max(worst, d) <= 1e-8 and "D0" in a,
       "stickSlip, 3 ranks: restart at t = 1.75 (slipping) = straight run at"
-      " t = 5: contactState (s0, u0, D0, ft0) of the processors within"
+      " t = 5: contactState (s0, u0, D0, ft0; the master's, the only one)"
+      " within"
       " %.1e of the straight parallel and serial ones, beamState %.1e"
       " (<= 1e-8)" % (worst, d))
 
@@ -325,16 +330,16 @@ bc.run_parallel(restart, 2, log="log.restart", mesh=False)
 d = pc.state_difference(pc.state(par + "/processor0", "0.5"),
                         pc.state(restart + "/processor0", "0.5"))
 worst = 0.0
-for proc in ("processor0", "processor1"):
-    a = numbers(os.path.join(par, proc, "0.5", "uniform", "contactState"))
-    b = numbers(os.path.join(restart, proc, "0.5", "uniform",
-                             "contactState"))
-    worst = max(worst, entries_difference(a, b))
+a = numbers(os.path.join(par, "processor0", "0.5", "uniform",
+                         "contactState"))
+b = numbers(os.path.join(restart, "processor0", "0.5", "uniform",
+                         "contactState"))
+worst = max(worst, entries_difference(a, b))
 check(0 < slide < len(rows) and cables == {"cable", "cable2"}
       and max(worst, d) <= 1e-8,
       "two cables on a seabed with friction, 2 ranks: %d contact rows of"
       " both cables, %d sliding; restart at t = 0.3 = straight run at"
-      " t = 0.5: beamState %.1e, contactState of the processors %.1e"
+      " t = 0.5: beamState %.1e, contactState (the master's) %.1e"
       " (<= 1e-8)" % (len(rows), slide, d, worst))
 
 check.done()

@@ -124,12 +124,11 @@ void Foam::beamModel::updateFields()
 
 void Foam::beamModel::readExactState()
 {
-    IOobject io(uniformState::io(mesh_.time(), "beamState", true));
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    dictionary state;
+    if (!uniformState::read(mesh_.time(), "beamState", state))
     {
         return;
     }
-    const IOdictionary state(io);
     for (beam& b : beams_)
     {
         const dictionary* dictPtr = state.findDict(b.name());
@@ -158,7 +157,7 @@ void Foam::beamModel::readExactState()
         else
         {
             Info<< "beam " << b.name() << ": "
-                << mesh_.time().relativePath(io.objectPath())
+                << mesh_.time().relativePath(state.name())
                 << " does not match W and Theta: starting from the fields"
                 << endl;
         }

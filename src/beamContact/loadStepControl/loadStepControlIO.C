@@ -138,8 +138,11 @@ void Foam::loadStepControl::readControls()
 
     // The first step: deltaT, or the next step of the run restarted from
     nextDeltaT_ = dt;
-    IOdictionary loadStep(uniformState::io(runTime_, "loadStep", true));
-    loadStep.readIfPresent("deltaT", nextDeltaT_);
+    dictionary loadStep;
+    if (uniformState::read(runTime_, "loadStep", loadStep))
+    {
+        loadStep.readIfPresent("deltaT", nextDeltaT_);
+    }
     nextDeltaT_ = min(nextDeltaT_, maxDeltaT_);
 }
 

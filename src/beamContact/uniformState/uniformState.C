@@ -11,7 +11,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "uniformState.H"
+#include "IFstream.H"
+#include "IStringStream.H"
 #include "OFstream.H"
+#include "Pstream.H"
+
+#include <iterator>
 #include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
@@ -36,12 +41,59 @@ Foam::IOobject Foam::uniformState::io
 }
 
 
+bool Foam::uniformState::read
+(
+    const Time& runTime,
+    const word& name,
+    dictionary& dict
+)
+{
+    const fileName path(io(runTime, name, true).objectPath());
+    bool present = false;
+    string text;
+    if (Pstream::master())
+    {
+        IFstream is(path);
+        present = is.good();
+        if (present)
+        {
+            text.assign
+            (
+                std::istreambuf_iterator<char>(is.stdStream()),
+                std::istreambuf_iterator<char>()
+            );
+        }
+    }
+    if (Pstream::parRun())
+    {
+        Pstream::scatter(present);
+        if (present)
+        {
+            Pstream::scatter(text);
+        }
+    }
+    if (present)
+    {
+        IStringStream is(text);
+        is.name() = path;
+        dict.clear();
+        dict.read(is);
+        dict.name() = path;
+    }
+    return present;
+}
+
+
 bool Foam::uniformState::write
 (
     const IOobject& io,
     const std::function<void(Ostream&)>& entries
 )
 {
+    if (Pstream::parRun() && !Pstream::master())
+    {
+        return true;
+    }
     mkDir(io.path());
     OFstream os(io.objectPath());
     os.precision(17);

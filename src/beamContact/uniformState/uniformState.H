@@ -13,11 +13,17 @@ Namespace
 
 Description
     The restart state of the solver in <time>/uniform/<name> dictionaries
-    (beamState, contactState, loadStep): not registered, read if present,
-    written in ASCII whatever the writeFormat (a binary list in a
-    dictionary entry cannot be read back), and to the last bit (17 digits,
-    entry by entry straight to the file); the exact start time of a
-    restart from OpenFOAM's uniform/time.
+    (beamState, contactState, surfaceContactState, loadStep): not
+    registered, read if present, written in ASCII whatever the writeFormat
+    (a binary list in a dictionary entry cannot be read back), and to the
+    last bit (17 digits, entry by entry straight to the file); the exact
+    start time of a restart from OpenFOAM's uniform/time.
+
+    The state is the same on every rank of a parallel run (each holds every
+    beam and contact), so only the master writes it, in
+    processor0/<time>/uniform (which reconstructPar copies to the case),
+    and reads it at a restart, sending its text to the other ranks: one
+    copy per written time, not one per rank.
 
 SourceFiles
     uniformState.C
@@ -43,9 +49,16 @@ namespace uniformState
 //- present)
 IOobject io(const Time& runTime, const word& name, const bool read);
 
+//- Read <time>/uniform/name of the current time into dict (named by the
+//- file's path): on the master, its text sent to the other ranks of a
+//- parallel run (every rank calls it); false, dict untouched, if the
+//- master has no such file
+bool read(const Time& runTime, const word& name, dictionary& dict);
+
 //- Write the dictionary file of io in ASCII, its entries written by
 //- entries(os) straight to the file with 17 digits (no round trip through
-//- tokens, as adding a large list to a dictionary makes); true if written
+//- tokens, as adding a large list to a dictionary makes); true if written.
+//- In a parallel run only by the master (true on the other ranks)
 bool write
 (
     const IOobject& io,

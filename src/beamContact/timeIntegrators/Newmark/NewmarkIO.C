@@ -55,12 +55,11 @@ Foam::volVectorField Foam::timeIntegrators::Newmark::readField
 
 void Foam::timeIntegrators::Newmark::readState(const fvMesh& mesh)
 {
-    IOobject io(uniformState::io(mesh.time(), "beamState", true));
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    dictionary state;
+    if (!uniformState::read(mesh.time(), "beamState", state))
     {
         return;
     }
-    const IOdictionary state(io);
     const wordList names{"v", "vDot", "a", "W", "WDot", "A"};
     vectorField* fields[] = {&v_, &vDot_, &a_, &W_, &WDot_, &A_};
 

@@ -130,12 +130,11 @@ void Foam::beamToBeamContact::write(const Time& runTime) const
 
 bool Foam::beamToBeamContact::readState(const Time& runTime)
 {
-    IOobject io(uniformState::io(runTime, "contactState", true));
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    dictionary state;
+    if (!uniformState::read(runTime, "contactState", state))
     {
         return false;
     }
-    const IOdictionary state(io);
     const wordList beamA(state.get<wordList>("beamA"));
     const wordList kind
     (
@@ -180,7 +179,7 @@ bool Foam::beamToBeamContact::readState(const Time& runTime)
         if (a < 0 || b < 0)
         {
             FatalIOErrorInFunction(state)
-                << "Contact state " << state.objectPath() << " names beam "
+                << "Contact state " << state.name() << " names beam "
                 << (a < 0 ? beamA[i] : beamB[i]) << ", which is not in"
                 << " constant/beamProperties" << nl << exit(FatalIOError);
         }

@@ -184,12 +184,11 @@ void Foam::surfaceContact::write(const Time& runTime) const
 
 bool Foam::surfaceContact::readState(const Time& runTime)
 {
-    IOobject io(uniformState::io(runTime, "surfaceContactState", true));
-    if (!io.typeHeaderOk<IOdictionary>(true))
+    dictionary state;
+    if (!uniformState::read(runTime, "surfaceContactState", state))
     {
         return false;
     }
-    const IOdictionary state(io);
     const wordList surface(state.get<wordList>("surface"));
     const wordList beam(state.get<wordList>("beam"));
     const labelList cell(state.get<labelList>("cell"));
@@ -228,7 +227,7 @@ bool Foam::surfaceContact::readState(const Time& runTime)
         if (cell[i] < 0 || cell[i] >= beams_[bi].nCells())
         {
             FatalIOErrorInFunction(state)
-                << "Surface contact state " << state.objectPath()
+                << "Surface contact state " << state.name()
                 << " names cell " << cell[i] << " of beam " << beam[i]
                 << ", which has " << beams_[bi].nCells() << " cells" << nl
                 << exit(FatalIOError);
