@@ -43,6 +43,10 @@ Omega of the processors (1e-10).
   rows of both cables, some sliding and some sticking; the decomposed run
   restarted at t = 0.3 = the straight parallel run at 0.5 (beamState,
   uniform/contactState (the master's) within 1e-8).
+- A pass-through within one step that the search never sees: the
+  perpendicular beams pushed through each other in one step (passThrough.py's
+  case), one per rank, whose sweep each rank runs on its share of the
+  grid: exit 1 and the serial run's stop word for word.
 Each rank adds the rows of its own cells of every pair, in the order of
 the pairs, so each row is summed as in the serial run: every difference
 above is 0. (With a pair added by one rank into the other's rows, as
@@ -341,5 +345,52 @@ check(0 < slide < len(rows) and cables == {"cable", "cable2"}
       " both cables, %d sliding; restart at t = 0.3 = straight run at"
       " t = 0.5: beamState %.1e, contactState (the master's) %.1e"
       " (<= 1e-8)" % (len(rows), slide, d, worst))
+
+
+# A pass-through within one step that the search never sees, on 2 ranks:
+# each rank sweeps its share of the grid, and the stop is the serial one
+def push_through(name):
+    case = bc.prepare("pointContact/perpendicularBeams", name)
+    for path, old, new in (
+            ("constant/beamProperties", "start       (0 1.1284e-2 -0.5);",
+             "start       (0 0.061284 -0.5);"),
+            ("0/W", "table ((0 (0 0 0)) (6 (0 -0.12 0)))",
+             "table ((0 (0 0 0)) (1 (0 -0.2 0)))")):
+        full = os.path.join(case, path)
+        text = open(full).read()
+        assert old in text, "%s not in %s" % (old, full)
+        open(full, "w").write(text.replace(old, new))
+    control = os.path.join(case, "system", "controlDict")
+    bc.set_entry(control, "endTime", 1)
+    bc.set_entry(control, "deltaT", 1)
+    return case
+
+
+def stop_message(log):
+    m = re.search(r"Contact pass-through within the step.*?larger"
+                  r" searchDistance[^.]*\.",
+                  " ".join(open(log).read().split()))
+    return m.group(0) if m else None
+
+
+serial = push_through("parallel_pushBeams_serial")
+bc.run(serial, apps=("beamMesh",))
+okS, rcS = pc.fails(["beamContactFoam", "-case", serial], serial,
+                    "log.beamContactFoam", ["within the step"])
+par = push_through("parallel_pushBeams_parallel")
+bc.write_decompose_dict(par, 2)
+bc.run(par, ("beamMesh", "beamDecompose"))
+subprocess.call(["decomposePar", "-force", "-case", par],
+                stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+okP, rcP = pc.fails(bc.mpirun(2) + ["beamContactFoam", "-parallel", "-case",
+                                    par], par, "log.beamContactFoam",
+                    ["within the step", "beam1", "beam2"])
+mS = stop_message(os.path.join(serial, "log.beamContactFoam"))
+mP = stop_message(os.path.join(par, "log.beamContactFoam"))
+check(okS and okP and mS is not None and mS == mP,
+      "perpendicular beams pushed through each other in one step, 2 ranks:"
+      " exit %d (serial %d), the serial run's pass-through stop %s"
+      % (rcP, rcS, "word for word" if mS and mS == mP else
+         "NOT found: %r against %r" % (mP, mS)))
 
 check.done()

@@ -13,6 +13,7 @@ License
 #include "beamToBeamContact.H"
 #include "contactSearch.H"
 #include "HashSet.H"
+#include "Pstream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -92,8 +93,18 @@ Foam::string Foam::beamToBeamContact::sweptPassThrough(const scalar t) const
     {
         return string();
     }
+    // (a parallel run: each rank the grid cells of its share, as in
+    // search(), and the first pass-through of the lowest rank that finds
+    // one is the serial run's first)
     DynamicList<labelPair> candidates;
-    contactSearch::overlappingPairs(boxes, group, candidates);
+    contactSearch::overlappingPairs
+    (
+        boxes,
+        group,
+        candidates,
+        Pstream::parRun() ? Pstream::myProcNo() : 0,
+        Pstream::parRun() ? Pstream::nProcs() : 1
+    );
 
     // The segments of the pairs tracked since the last converged step
     // (their kernels keep the side: passThrough) and of those found in
@@ -154,6 +165,7 @@ Foam::string Foam::beamToBeamContact::sweptPassThrough(const scalar t) const
     {
         return set.found(labelPair(min(i, j), max(i, j)));
     };
+    string first;
     for (const labelPair& ij : candidates)
     {
         const label bA = beamOf[ij.first()], bB = beamOf[ij.second()];
@@ -276,7 +288,23 @@ Foam::string Foam::beamToBeamContact::sweptPassThrough(const scalar t) const
                 << " contact: add a pointToPoint dictionary to contact)";
         }
         os  << ".";
-        return os.str();
+        first = os.str();
+        break;
+    }
+    if (!Pstream::parRun())
+    {
+        return first;
+    }
+    List<string> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = first;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    for (const string& s : all)
+    {
+        if (!s.empty())
+        {
+            return s;
+        }
     }
     return string();
 }
