@@ -12,12 +12,12 @@ License
 
 #include "uniformState.H"
 #include "IFstream.H"
-#include "IStringStream.H"
 #include "OFstream.H"
+#include "OSspecific.H"
 #include "Pstream.H"
+#include "StringStream.H"
 
 #include <iterator>
-#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
