@@ -185,14 +185,19 @@ void Foam::beamModel::write() const
 
     // The state to the last bit, whatever the writePrecision: a restart
     // from W and Theta alone rebuilds Lambda = exp(Theta) Lambda0, which
-    // differs from the multiplicatively updated rotations in the last bits
-    uniformState::write
+    // differs from the multiplicatively updated rotations in the last bits.
+    // Each rank formats its own beams (contiguous, in rank order)
+    uniformState::writeParts
     (
         uniformState::io(mesh_.time(), "beamState", false),
         [this](Ostream& os)
         {
             forAll(beams_, bi)
             {
+                if (!beams_.local(bi))
+                {
+                    continue;
+                }
                 const beam& b = beams_[bi];
                 os.beginBlock(b.name());
                 os.writeKeyword("w");

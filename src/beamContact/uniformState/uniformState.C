@@ -108,6 +108,49 @@ bool Foam::uniformState::write
 
 
 
+bool Foam::uniformState::writeParts
+(
+    const IOobject& io,
+    const std::function<void(Ostream&)>& part
+)
+{
+    if (!Pstream::parRun())
+    {
+        return write(io, part);
+    }
+    if (!Pstream::master())
+    {
+        // The same format as the master's file: 17 digits, ASCII, the
+        // entries at the top level
+        OStringStream os;
+        os.precision(17);
+        part(os);
+        OPstream toMaster
+        (
+            Pstream::commsTypes::scheduled,
+            Pstream::masterNo()
+        );
+        toMaster << os.str();
+        return true;
+    }
+    return write
+    (
+        io,
+        [&part](Ostream& os)
+        {
+            part(os);
+            for (label proci = 1; proci < Pstream::nProcs(); ++proci)
+            {
+                IPstream fromRank(Pstream::commsTypes::scheduled, proci);
+                string text;
+                fromRank >> text;
+                os.writeRaw(text.data(), text.size());
+            }
+        }
+    );
+}
+
+
 void Foam::uniformState::exactStartTime(Time& runTime)
 {
     IOdictionary timeDict

@@ -23,7 +23,10 @@ Description
     beam and contact), so only the master writes it, in
     processor0/<time>/uniform (which reconstructPar copies to the case),
     and reads it at a restart, sending its text to the other ranks: one
-    copy per written time, not one per rank.
+    copy per written time, not one per rank. The entries of each beam
+    (beamState) are formatted by the beam's rank and written by the master
+    (writeParts), which would otherwise format every beam while the other
+    ranks wait for it.
 
 SourceFiles
     uniformState.C
@@ -34,6 +37,7 @@ SourceFiles
 #define uniformState_H
 
 #include "IOdictionary.H"
+#include "Pstream.H"
 #include "Time.H"
 
 #include <functional>
@@ -64,6 +68,24 @@ bool write
     const IOobject& io,
     const std::function<void(Ostream&)>& entries
 );
+
+//- Write the dictionary file of io as write does, each rank of a parallel
+//- run writing its part of the entries (part(os): the entries of its own
+//- beams), the master its own and then those of the other ranks in rank
+//- order (their text sent to it), so that ranks holding contiguous runs
+//- of the entries in rank order give the serial file; every rank calls
+//- it. True if written
+bool writeParts
+(
+    const IOobject& io,
+    const std::function<void(Ostream&)>& part
+);
+
+//- Whether this rank writes the restart state (the master; any serially)
+inline bool writer()
+{
+    return !Pstream::parRun() || Pstream::master();
+}
 
 //- Set the start time of runTime to its exact value: OpenFOAM starts
 //- from the time of the directory's name (timePrecision digits: 0.360504
