@@ -69,6 +69,11 @@ Foam::scalar Foam::beamToBeamContact::energy() const
 
 void Foam::beamToBeamContact::write(const Time& runTime) const
 {
+    if (!uniformState::writer())
+    {
+        return;
+    }
+
     // Multipliers to the last digit whatever the writePrecision (where the
     // nested update stops within gapTolerance depends on them)
     const label n = pairs_.size();

@@ -57,9 +57,14 @@ Foam::string Foam::beamToBeamContact::sweptPassThrough(const scalar t) const
     // takes a motion of the two segments of at least that, so one of them
     // moved by more than its radius plus half the searchDistance. (Most
     // steps have none: the sweep then costs a pass over the nodes.)
-    DynamicList<boundBox> boxes;
-    DynamicList<label> group, beamOf, segmentOf;
-    DynamicList<bool> fast;
+    label nBoxes = 0;
+    forAll(beams_, bi)
+    {
+        nBoxes += settings_.searched(bi) ? curves_[bi].nSegments() : 0;
+    }
+    DynamicList<boundBox> boxes(nBoxes);
+    DynamicList<label> group(nBoxes), beamOf(nBoxes), segmentOf(nBoxes);
+    DynamicList<bool> fast(nBoxes);
     bool anyFast = false;
     forAll(beams_, bi)
     {

@@ -108,6 +108,11 @@ Foam::scalar Foam::surfaceContact::energy() const
 
 void Foam::surfaceContact::write(const Time& runTime) const
 {
+    if (!uniformState::writer())
+    {
+        return;
+    }
+
     const label n = pairs_.size();
     wordList surface(n), beamName(n);
     labelList cell(n);
