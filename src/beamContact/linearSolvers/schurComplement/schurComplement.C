@@ -89,8 +89,8 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
     if (debug)
     {
         Pout<< type() << ": interior factorisation and substitutions "
-            << interiorTime_ << " s CPU, interface system " << interfaceTime_
-            << " s CPU, communication " << commTime_ << " s wall, "
+            << interiorTime_ << " s, interface system " << interfaceTime_
+            << " s, communication " << commTime_ << " s, "
             << nInterface() << " separator cells of "
             << (local_.valid() ? local_->nCells() : 0) << ", "
             << interior_.analyses() << " analyses";
@@ -117,10 +117,10 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     {
         partition(system);
         partitionEpoch_ = system.epoch();
-        commTime_ += timer.wall();
+        commTime_ += timer.seconds();
     }
     exchange(system);
-    commTime_ += timer.wall();
+    commTime_ += timer.seconds();
 
     // The interior of this rank, and the system's own right-hand side
     // reduced to the separator (the solve that follows, most of the time)
@@ -143,7 +143,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         reduce(system.Rn(), system.Rm());
     }
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
-    interiorTime_ += timer.cpu();
+    interiorTime_ += timer.seconds();
 
     // To the separator rank: the interior's success and sign, the
     // separator cells, the Schur complement, the reduced right-hand side.
@@ -191,7 +191,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             allOk = allOk && okP;
             sign *= signP;
         }
-        commTime_ += timer.wall();
+        commTime_ += timer.seconds();
         if (allOk)
         {
             assembleInterface(C, SP, SV, system.epoch());
@@ -216,7 +216,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         {
             result = labelPair(2, 0);
         }
-        interfaceTime_ += timer.cpu();
+        interfaceTime_ += timer.seconds();
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
@@ -231,7 +231,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         }
     }
     epoch_ = system.epoch();
-    commTime_ += timer.wall();
+    commTime_ += timer.seconds();
 
     if (result.first() == 2)
     {

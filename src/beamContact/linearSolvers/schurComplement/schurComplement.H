@@ -70,9 +70,8 @@ Usage
         linearSolver | schurComplement                     | yes      |
     \endtable
     With DebugSwitches { schurComplement 1; } every rank prints at the end
-    its CPU seconds in the interior factorisation and substitutions and in
-    the separator system (the last rank), and its wall-clock seconds in
-    communication.
+    its wall-clock seconds in the interior factorisation and substitutions,
+    in the separator system (the last rank) and in communication.
 
 SourceFiles
     schurComplement.C
@@ -88,7 +87,6 @@ SourceFiles
 #include "beamLinearSolver.H"
 #include "blockLU.H"
 #include "clockTime.H"
-#include "cpuTimeCxx.H"
 #include "Pstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -191,9 +189,9 @@ class schurComplement
         //- Sign of the determinant of the last factorisation
         label sign_;
 
-        //- Wall-clock seconds in communication, CPU seconds in the
-        //- interior factorisation and substitutions, in the separator
-        //- system (and the partition)
+        //- Wall-clock seconds in communication, in the interior
+        //- factorisation and substitutions, in the separator system (and
+        //- the partition)
         scalar commTime_;
         scalar interiorTime_;
         scalar interfaceTime_;
@@ -201,29 +199,20 @@ class schurComplement
 
     // Private Classes
 
-        //- Wall-clock and CPU seconds of consecutive phases: communication
-        //- is timed by the wall clock, computation by the CPU time (on a
-        //- machine shared by more processes than cores the wall clock of a
-        //- computation counts the time others ran)
+        //- Wall-clock seconds of consecutive phases (the CPU clock, which
+        //- a machine shared by more processes than cores would need for
+        //- the computations, is a system call: about 1.2 us, seven a
+        //- Newton iteration)
         class phaseTimer
         {
             clockTime wall_;
-            cpuTimeCxx cpu_;
 
         public:
 
-            //- Wall-clock seconds of the phase that ends
-            scalar wall()
+            //- Seconds of the phase that ends
+            scalar seconds()
             {
-                cpu_.cpuTimeIncrement();
                 return wall_.timeIncrement();
-            }
-
-            //- CPU seconds of the phase that ends
-            scalar cpu()
-            {
-                wall_.timeIncrement();
-                return cpu_.cpuTimeIncrement();
             }
         };
 

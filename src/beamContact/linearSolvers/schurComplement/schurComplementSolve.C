@@ -138,7 +138,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
     {
         std::copy(xS_.begin(), xS_.begin() + 6*separator_.size(), mine);
     }
-    interiorTime_ += timer.cpu();
+    interiorTime_ += timer.seconds();
 
     // The corrections of all cells on every rank: one MPI_Allgatherv
     if (Pstream::parRun())
@@ -162,7 +162,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
             xp += 6;
         }
     }
-    commTime_ += timer.wall();
+    commTime_ += timer.seconds();
 }
 
 
@@ -193,7 +193,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
 
     phaseTimer timer;
     reduce(Rn, Rm);
-    interiorTime_ += timer.cpu();
+    interiorTime_ += timer.seconds();
 
     // The reduced right-hand sides to the separator rank, its separator
     // solution of each rank's cells back
@@ -225,9 +225,9 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
                 is >> g[p];
             }
         }
-        commTime_ += timer.wall();
+        commTime_ += timer.seconds();
         solveInterface(g, Rn, Rm);
-        interfaceTime_ += timer.cpu();
+        interfaceTime_ += timer.seconds();
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
@@ -238,7 +238,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         }
         xG = g[me];
     }
-    commTime_ += timer.wall();
+    commTime_ += timer.seconds();
     finish(dw, dpsi);
 }
 
