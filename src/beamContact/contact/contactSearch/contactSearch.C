@@ -103,35 +103,56 @@ void Foam::contactSearch::overlappingPairs
     }
 
     // The first grid coordinates of this part, [x0, x1): the part's share
-    // of the entries ordered by their first coordinate
+    // of the entries ordered by their first coordinate, counted in bins of
+    // 2^shift grid columns, no more bins than boxes (the key orders by the
+    // first coordinate first, so where the parts are cut changes which
+    // part finds a pair, not the pairs nor their order over the parts)
     label x0 = labelMin;
     label x1 = labelMax;
     if (nParts > 1)
     {
-        std::vector<label> xs;
-        xs.reserve(8*boxes.size());
+        label xMin = labelMax, xMax = labelMin;
+        forAll(boxes, i)
+        {
+            xMin = min(xMin, lo[i][0]);
+            xMax = max(xMax, hi[i][0]);
+        }
+        label shift = 0;
+        while (((xMax - xMin) >> shift) >= boxes.size())
+        {
+            ++shift;
+        }
+        std::vector<std::int64_t> count(((xMax - xMin) >> shift) + 1, 0);
+        std::int64_t total = 0;
         forAll(boxes, i)
         {
             const label n =
                 (hi[i][1] - lo[i][1] + 1)*(hi[i][2] - lo[i][2] + 1);
             for (label x = lo[i][0]; x <= hi[i][0]; ++x)
             {
-                xs.insert(xs.end(), n, x);
+                count[(x - xMin) >> shift] += n;
             }
+            total += n*(hi[i][0] - lo[i][0] + 1);
         }
-        const auto nth = [&xs, nParts](const label k)
+        // The first column of the bin that holds entry k total/nParts
+        const auto cut = [&](const label k)
         {
-            const std::size_t at = (xs.size()*k)/nParts;
-            std::nth_element(xs.begin(), xs.begin() + at, xs.end());
-            return xs[at];
+            const std::int64_t at = (total*k)/nParts;
+            std::int64_t before = 0;
+            std::size_t b = 0;
+            while (b + 1 < count.size() && before + count[b] <= at)
+            {
+                before += count[b++];
+            }
+            return xMin + label(b << shift);
         };
         if (part > 0)
         {
-            x0 = nth(part);
+            x0 = cut(part);
         }
         if (part < nParts - 1)
         {
-            x1 = nth(part + 1);
+            x1 = cut(part + 1);
         }
     }
 
