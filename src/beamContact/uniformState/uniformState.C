@@ -90,7 +90,7 @@ bool Foam::uniformState::write
     const std::function<void(Ostream&)>& entries
 )
 {
-    if (Pstream::parRun() && !Pstream::master())
+    if (!writer())
     {
         return true;
     }

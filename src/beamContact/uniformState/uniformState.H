@@ -81,10 +81,11 @@ bool writeParts
     const std::function<void(Ostream&)>& part
 );
 
-//- Whether this rank writes the restart state (the master; any serially)
+//- Whether this rank writes the restart state: the master (a serial
+//- run's only rank)
 inline bool writer()
 {
-    return !Pstream::parRun() || Pstream::master();
+    return Pstream::master();
 }
 
 //- Set the start time of runTime to its exact value: OpenFOAM starts

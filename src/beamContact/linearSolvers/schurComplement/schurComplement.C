@@ -109,7 +109,7 @@ Foam::beamLinearSolvers::schurComplement::~schurComplement()
 
 bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
 {
-    phaseTimer timer;
+    clockTime timer;
     fellBack_ = false;
     pending_ = false;
     sign_ = 0;
@@ -117,10 +117,10 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     {
         partition(system);
         partitionEpoch_ = system.epoch();
-        commTime_ += timer.seconds();
+        commTime_ += timer.timeIncrement();
     }
     exchange(system);
-    commTime_ += timer.seconds();
+    commTime_ += timer.timeIncrement();
 
     // The interior of this rank, and the system's own right-hand side
     // reduced to the separator (the solve that follows, most of the time)
@@ -143,7 +143,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         reduce(system.Rn(), system.Rm());
     }
     SubList<scalar> xG(x_, 6*(n - nPivots), 6*nPivots);
-    interiorTime_ += timer.seconds();
+    interiorTime_ += timer.timeIncrement();
 
     // To the separator rank: the interior's success and sign, the
     // separator cells, the Schur complement, the reduced right-hand side.
@@ -191,7 +191,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             allOk = allOk && okP;
             sign *= signP;
         }
-        commTime_ += timer.seconds();
+        commTime_ += timer.timeIncrement();
         if (allOk)
         {
             assembleInterface(C, SP, SV, system.epoch());
@@ -216,7 +216,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         {
             result = labelPair(2, 0);
         }
-        interfaceTime_ += timer.seconds();
+        interfaceTime_ += timer.timeIncrement();
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
@@ -231,7 +231,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         }
     }
     epoch_ = system.epoch();
-    commTime_ += timer.seconds();
+    commTime_ += timer.timeIncrement();
 
     if (result.first() == 2)
     {

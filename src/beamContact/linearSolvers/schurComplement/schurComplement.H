@@ -191,30 +191,11 @@ class schurComplement
 
         //- Wall-clock seconds in communication, in the interior
         //- factorisation and substitutions, in the separator system (and
-        //- the partition)
+        //- the partition): phases timed by the wall clock only (the CPU
+        //- clock is a system call, 1.2 us, seven a Newton iteration)
         scalar commTime_;
         scalar interiorTime_;
         scalar interfaceTime_;
-
-
-    // Private Classes
-
-        //- Wall-clock seconds of consecutive phases (the CPU clock, which
-        //- a machine shared by more processes than cores would need for
-        //- the computations, is a system call: about 1.2 us, seven a
-        //- Newton iteration)
-        class phaseTimer
-        {
-            clockTime wall_;
-
-        public:
-
-            //- Seconds of the phase that ends
-            scalar seconds()
-            {
-                return wall_.timeIncrement();
-            }
-        };
 
 
     // Private Member Functions

@@ -105,7 +105,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
     List<vector>& dpsi
 )
 {
-    phaseTimer timer;
+    clockTime timer;
     interior_.backSubstitute(x_);
 
     // This rank's corrections: its interior cells ascending (the separator
@@ -138,7 +138,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
     {
         std::copy(xS_.begin(), xS_.begin() + 6*separator_.size(), mine);
     }
-    interiorTime_ += timer.seconds();
+    interiorTime_ += timer.timeIncrement();
 
     // The corrections of all cells on every rank: one MPI_Allgatherv
     if (Pstream::parRun())
@@ -162,7 +162,7 @@ void Foam::beamLinearSolvers::schurComplement::finish
             xp += 6;
         }
     }
-    commTime_ += timer.seconds();
+    commTime_ += timer.timeIncrement();
 }
 
 
@@ -191,9 +191,9 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     }
     pending_ = false;
 
-    phaseTimer timer;
+    clockTime timer;
     reduce(Rn, Rm);
-    interiorTime_ += timer.seconds();
+    interiorTime_ += timer.timeIncrement();
 
     // The reduced right-hand sides to the separator rank, its separator
     // solution of each rank's cells back
@@ -225,9 +225,9 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
                 is >> g[p];
             }
         }
-        commTime_ += timer.seconds();
+        commTime_ += timer.timeIncrement();
         solveInterface(g, Rn, Rm);
-        interfaceTime_ += timer.seconds();
+        interfaceTime_ += timer.timeIncrement();
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
@@ -238,7 +238,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         }
         xG = g[me];
     }
-    commTime_ += timer.seconds();
+    commTime_ += timer.timeIncrement();
     finish(dw, dpsi);
 }
 
