@@ -281,10 +281,7 @@ void Foam::beamModel::correct
     const UList<vector>& dpsi
 )
 {
-    for (beam& b : beams_)
-    {
-        b.correct(dw, dpsi);
-    }
+    beams_.correct(dw, dpsi);
 }
 
 
