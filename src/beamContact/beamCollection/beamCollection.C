@@ -31,8 +31,6 @@ Foam::beamCollection::beamCollection(const dictionary& dict)
     local_(),
     offset_(0),
     nLocalCells_(0),
-    rankOffsets_(),
-    states_(),
     ownRows_(),
     assembles_(),
     assemblesAll_(),

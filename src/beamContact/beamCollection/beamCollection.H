@@ -88,11 +88,6 @@ class beamCollection
         //- Number of cells of this rank
         label nLocalCells_;
 
-        //- A parallel run: the first cell of each rank (and the total), and
-        //- the new states of all cells sent by their ranks (correct)
-        labelList rankOffsets_;
-        scalarList states_;
-
         //- The rows this rank assembles: per cell, and per beam does it
         //- assemble any of the beam's rows, all of them?
         boolList ownRows_;
@@ -132,12 +127,6 @@ public:
         //- order of its mesh) for all cells in serial order, the others'
         //- from their ranks; the field itself in a serial run
         List<vector> allCells(const UList<vector>& field) const;
-
-        //- Apply the Newton corrections of all cells: each rank those of its
-        //- beams, then (parallel run) one MPI_Allgatherv of the new w and
-        //- Lambda of every cell from its rank. Every rank holds the whole
-        //- state, bitwise its owner's result, as in a serial run
-        void correct(const UList<vector>& dw, const UList<vector>& dpsi);
 
         //- Is beam bi on this rank? (always, in a serial run)
         bool local(const label bi) const

@@ -13,8 +13,6 @@ License
 #include "beamCollection.H"
 #include "polyMesh.H"
 #include "globalIndex.H"
-#include <mpi.h>
-#include <vector>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -95,76 +93,7 @@ void Foam::beamCollection::distribute(const polyMesh& mesh)
             << " hold the beams in the order of constant/beamProperties. "
             << advice << nl << exit(FatalError);
     }
-    rankOffsets_ = cells.offsets();
     setRowsOfBeams();
-}
-
-
-void Foam::beamCollection::correct
-(
-    const UList<vector>& dw,
-    const UList<vector>& dpsi
-)
-{
-    forAll(*this, bi)
-    {
-        if (local_[bi])
-        {
-            operator[](bi).correct(dw, dpsi);
-        }
-    }
-    if (!Pstream::parRun())
-    {
-        return;
-    }
-
-    // The 12 numbers of a cell: w, then Lambda by rows
-    static const label nState = 12;
-    states_.setSize(nState*nCells_);
-    forAll(*this, bi)
-    {
-        if (local_[bi])
-        {
-            const beam& b = operator[](bi);
-            scalar* s = &states_[nState*b.start()];
-            forAll(b.w(), i)
-            {
-                s = std::copy(b.w()[i].cdata(), b.w()[i].cdata() + 3, s);
-                s = std::copy
-                (
-                    b.Lambda()[i].cdata(), b.Lambda()[i].cdata() + 9, s
-                );
-            }
-        }
-    }
-    const label nProcs = Pstream::nProcs();
-    std::vector<int> counts(nProcs), displacements(nProcs);
-    for (label p = 0; p < nProcs; ++p)
-    {
-        displacements[p] = nState*rankOffsets_[p];
-        counts[p] = nState*(rankOffsets_[p + 1] - rankOffsets_[p]);
-    }
-    MPI_Allgatherv
-    (
-        MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, states_.data(), counts.data(),
-        displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD
-    );
-    forAll(*this, bi)
-    {
-        if (!local_[bi])
-        {
-            beam& b = operator[](bi);
-            const scalar* s = &states_[nState*b.start()];
-            vectorField& w = b.wRef();
-            tensorField& Lambda = b.LambdaRef();
-            forAll(w, i)
-            {
-                std::copy(s, s + 3, w[i].data());
-                std::copy(s + 3, s + nState, Lambda[i].data());
-                s += nState;
-            }
-        }
-    }
 }
 
 

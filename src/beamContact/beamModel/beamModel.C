@@ -281,7 +281,10 @@ void Foam::beamModel::correct
     const UList<vector>& dpsi
 )
 {
-    beams_.correct(dw, dpsi);
+    for (beam& b : beams_)
+    {
+        b.correct(dw, dpsi);
+    }
 }
 
 
