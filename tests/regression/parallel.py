@@ -41,7 +41,8 @@ beamContactFoam -parallel) against the serial run of the same case:
 - net5x5: reconstructPar gives W, Theta and the points of the serial run
   (1e-10 of the largest value); a restart of the decomposed run from
   t = 0.5 reproduces the straight parallel run at t = 1 (beamState
-  within 1e-8, the issue's tolerance), also with schurComplement; the
+  within 1e-8, the issue's tolerance), also with schurComplement, and
+  on 3 ranks after reconstructPar and decomposePar of t = 0.5; the
   restart state (uniform/beamState, contactState) is written once, by
   the master, and the reconstructed case's holds every beam;
   foamToVTK runs on the reconstructed case, and foamToVTK -parallel on
@@ -189,6 +190,31 @@ d = state_difference(state(par + "/processor0", "1"),
                      state(restart + "/processor0", "1"))
 check(d <= 1e-8, "net5x5: restart of the decomposed run from t = 0.5 ="
       " straight parallel run at t = 1 within %.1e (<= 1e-8)" % d)
+
+# ... and on 3 ranks: its t = 0.5 reconstructed (reconstructPar
+# -latestTime), decomposed again (beamDecompose and decomposePar -force
+# -latestTime for 3 ranks) and run on to t = 1
+restart3 = pc.restart_case(par, "parallel_net5x5_restart3", "0.5")
+rcs = [subprocess.call(["reconstructPar", "-latestTime", "-case", restart3],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)]
+for d in os.listdir(restart3):
+    if d.startswith("processor"):
+        shutil.rmtree(os.path.join(restart3, d))
+bc.write_decompose_dict(restart3, 3)
+bc.run(restart3, ("beamDecompose",))
+rcs.append(subprocess.call(["decomposePar", "-force", "-latestTime", "-case",
+                            restart3], stdout=subprocess.DEVNULL,
+                           stderr=subprocess.STDOUT))
+bc.run_parallel(restart3, 3, log="log.restart", mesh=False)
+d = state_difference(state(par + "/processor0", "1"),
+                     state(restart3 + "/processor0", "1"))
+t3 = bc.times(restart3 + "/processor2")
+check(rcs == [0, 0] and t3[:1] == ["0.5"] and t3[-1:] == ["1"]
+      and d <= 1e-8,
+      "net5x5: the decomposed run's t = 0.5 reconstructed, decomposed for"
+      " 3 ranks and run on = straight 2-rank run at t = 1 within %.1e"
+      " (<= 1e-8; processor2 holds %s .. %s)"
+      % (d, t3[0] if t3 else "nothing", t3[-1] if t3 else ""))
 
 # The partition of the rows kept while it holds (100 steps, contacts
 # appearing until t = 0.6), and each rank's split: rank 0's the master's
