@@ -15,7 +15,8 @@ beamContactFoam -parallel) against the serial run of the same case:
   its (shortened) run; each also with linearSolver schurComplement (the
   distributed substructuring solve: the separator of a bisection of the
   cell centres; on 3 ranks for the strand, two levels of bisection, one
-  part of one rank and one of two) on the same ranks, against the serial
+  part of one rank and one of two; net5x5 also on 4 ranks) on the same
+  ranks, against the serial
   blockLU run (round-off: the sums of the elimination in another order;
   for the net20x20 the same Newton solves cut back, whose residuals are
   not compared: the diverging iterations amplify round-off).
@@ -88,6 +89,9 @@ rows_of_rank = pc.rows_of_rank
 
 # Point contact: the net (beams 1-5 on rank 0, 6-10 on rank 1)
 serial, par = run_case("net5x5", "pointContact/net5x5", "net5x5", [2], "1")
+# ... and the distributed solve on 4 ranks (2 or 3 beams each; three
+# separators of two levels of bisection)
+run_schur("net5x5", "pointContact/net5x5", "net5x5", serial, "1", ranks=4)
 rows, own0, across = rows_of_rank(par, ["beam%d" % i for i in range(1, 6)])
 check(len(rows) > 0 and len(across) == len(rows),
       "net5x5: %d contact rows, %d of pairs with their beams on different"
