@@ -21,7 +21,8 @@ Description
     1e-14 leaves two decades for growth), the two solvers agree, the
     factorisation is redone when the block pattern grows, a system whose
     diagonal blocks are singular is still solved (blockLU hands it to
-    sparseLU), and a singular system is reported as such.
+    sparseLU), a singular system is reported as such, and a system
+    cleared for reuse (beamSystem::clear) is solved as a new one.
 
 \*---------------------------------------------------------------------------*/
 
@@ -116,6 +117,61 @@ TEST_CASE
         randomBlock(sys, rnd, 3, 2*n - 5);
         REQUIRE(solver->solve(sys, dw, dpsi));
         CHECK(backwardError(sys, dw, dpsi) < 1e-14);
+    }
+}
+
+
+TEST_CASE
+(
+    "a cleared system is a new one, in the storage of the old",
+    "[linearSolver]"
+)
+{
+    // schurComplement makes its local system anew at every load step by
+    // beamSystem::clear: the same blocks in the same order, residuals and
+    // solution as a new system filled alike, a new pattern and epoch (a
+    // solver used on the old one factorises it anew), for any number of
+    // cells
+    for (const label n : {12, 9, 15})
+    {
+        INFO("cells " << 2*n);
+        Random rnd(5);
+        beamSystem used(24);
+        fillSystem(used, rnd, 12);
+        autoPtr<beamLinearSolver> solver(newSolver("blockLU"));
+        List<vector> dw, dpsi;
+        REQUIRE(solver->solve(used, dw, dpsi));
+        const label version = used.patternVersion();
+        const label epoch = used.epoch();
+
+        used.clear(2*n);
+        CHECK(used.nCells() == 2*n);
+        CHECK(used.blocks().empty());
+        CHECK(used.patternVersion() != version);
+        CHECK(used.epoch() != epoch);
+
+        Random rndA(7), rndB(7);
+        fillSystem(used, rndA, n);
+        beamSystem fresh(2*n);
+        fillSystem(fresh, rndB, n);
+        REQUIRE(used.positions() == fresh.positions());
+        bool same = used.Rn() == fresh.Rn() && used.Rm() == fresh.Rm();
+        forAll(fresh.blocks(), b)
+        {
+            const beamSystem::block& x = used.blocks()[b];
+            const beamSystem::block& y = fresh.blocks()[b];
+            same = same && x.nw == y.nw && x.npsi == y.npsi && x.mw == y.mw
+                && x.mpsi == y.mpsi;
+        }
+        CHECK(same);
+
+        List<vector> dwFresh, dpsiFresh;
+        REQUIRE(solver->solve(used, dw, dpsi));
+        autoPtr<beamLinearSolver> other(newSolver("blockLU"));
+        REQUIRE(other->solve(fresh, dwFresh, dpsiFresh));
+        CHECK(dw == dwFresh);
+        CHECK(dpsi == dpsiFresh);
+        CHECK(backwardError(used, dw, dpsi) < 1e-14);
     }
 }
 

@@ -83,6 +83,28 @@ void Foam::beamSystem::resetResiduals()
 }
 
 
+void Foam::beamSystem::clear(const label nCells)
+{
+    nCells_ = nCells;
+    Rn_.setSize(nCells);
+    Rm_.setSize(nCells);
+    resetResiduals();
+    positions_.clear();
+    blocks_.clear();
+    used_.clear();
+    rowBlocks_.setSize(nCells);
+    for (DynamicList<labelPair>& row : rowBlocks_)
+    {
+        row.clear();
+    }
+    rowRanks_.clear();
+    separator_.clear();
+    partitionVersion_ = 0;
+    patternVersion_ = ++versions_;
+    epoch_ = ++versions_;
+}
+
+
 void Foam::beamSystem::reset()
 {
     resetResiduals();

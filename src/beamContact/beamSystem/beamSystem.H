@@ -133,6 +133,10 @@ public:
         //- Zero the residuals only (the blocks keep the last tangent)
         void resetResiduals();
 
+        //- Make it a new system of nCells cells (no blocks, no partition,
+        //- a new pattern and epoch), keeping its storage
+        void clear(const label nCells);
+
         //- Remove the blocks not touched since the last reset
         void compact();
 

@@ -61,6 +61,7 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     partitionEpoch_(-1),
     partVersion_(0),
     local_(),
+    renewLocal_(false),
     epoch_(-1),
     sentFor_(),
     toRank_(),

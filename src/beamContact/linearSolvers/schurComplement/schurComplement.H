@@ -129,8 +129,9 @@ class schurComplement
         labelList localIndex_;
 
         //- The blocks of this rank's system, in local cells (made anew at
-        //- every epoch of the system)
+        //- every epoch of the system: renewLocal_ until it is)
         autoPtr<beamSystem> local_;
+        bool renewLocal_;
 
         //- Epoch of the system at the last factorisation
         label epoch_;

@@ -89,10 +89,18 @@ void Foam::beamLinearSolvers::schurComplement::setLocalCells
             cells[localIndex_[c]] = c;
         }
     }
-    if (!local_.valid() || cells != localCells_)
+    if (!local_.valid() || renewLocal_ || cells != localCells_)
     {
         localCells_.transfer(cells);
-        local_.reset(new beamSystem(n));
+        if (local_.valid())
+        {
+            local_->clear(n);
+        }
+        else
+        {
+            local_.reset(new beamSystem(n));
+        }
+        renewLocal_ = false;
         for (labelList& s : slots_)
         {
             s.clear();
@@ -114,11 +122,11 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
 
-    // A new epoch (a load step): the local system and every message's
-    // positions anew
+    // A new epoch (a load step): the local system (in its storage) and
+    // every message's positions anew
     if (system.epoch() != epoch_)
     {
-        local_.clear();
+        renewLocal_ = true;
         sentFor_ = labelPair(-1, -1);
     }
     sentFor_.setSize(nProcs, labelPair(-1, -1));
@@ -251,7 +259,7 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     sentFor_[me] = version;
 
     // The cells of this rank's system
-    if (newPositions || !local_.valid())
+    if (newPositions || !local_.valid() || renewLocal_)
     {
         setLocalCells(system.nCells());
     }
