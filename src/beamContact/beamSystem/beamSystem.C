@@ -57,21 +57,23 @@ void Foam::beamSystem::addPart
 
 Foam::beamSystem::beamSystem(const label nCells)
 :
-    nCells_(nCells),
-    Rn_(nCells, Zero),
-    Rm_(nCells, Zero),
+    nCells_(0),
+    Rn_(),
+    Rm_(),
     positions_(),
     blocks_(),
-    rowBlocks_(nCells),
+    rowBlocks_(),
     used_(),
     sent_(),
     received_(),
     rowRanks_(),
     separator_(),
     partitionVersion_(0),
-    patternVersion_(++versions_),
-    epoch_(++versions_)
-{}
+    patternVersion_(0),
+    epoch_(0)
+{
+    clear(nCells);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
