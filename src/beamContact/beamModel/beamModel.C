@@ -149,6 +149,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     reactionsFile_(),
     evaluatedEnds_(),
     pointAddressing_(),
+    endPatches_(2*beams_.size()),
     largestResultant_(0),
     endsConverged_(true),
     timer_(),
@@ -206,6 +207,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
         beam& b = beams_[bi];
         const label s = endPatch(b, 0);
         const label e = endPatch(b, 1);
+        endPatches_[2*bi] = s;
+        endPatches_[2*bi + 1] = e;
         typedef beamEndFvPatchVectorField bc;
         b.setEnds
         (

@@ -115,6 +115,9 @@ class beamModel
         //- mesh (pointProcAddressing; empty in a serial run)
         labelList pointAddressing_;
 
+        //- Per beam the patch indices of its start and end
+        labelList endPatches_;
+
         //- Of the last assembly, over all ranks: the largest face force
         //- and face moment over the longest beam length, whether every
         //- end-node rotation converged
@@ -172,8 +175,8 @@ class beamModel
         label endPatch(const beam& b, const label e) const;
 
         //- Does the W (translation) or Theta (rotation) condition of end e
-        //- of a beam hold a component (of its displacement, rotation)?
-        bool endHolds(const beam& b, const label e, const bool rotation)
+        //- of beam bi hold a component (of its displacement, rotation)?
+        bool endHolds(const label bi, const label e, const bool rotation)
             const;
 
         //- Append the end values to beamEnds.dat

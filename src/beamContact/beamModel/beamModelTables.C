@@ -13,12 +13,14 @@ Description
     beamModel's output of every converged step: the postProcessing tables
     reactions.dat (the supports' forces and moments) and beamEnds.dat
     (the end values of every beam), the integrator's energies and the
-    contact kinds' rows, all written by the master.
+    contact kinds' rows, all written by the master; each row built in a
+    buffer and written in one call (tableText).
 
 \*---------------------------------------------------------------------------*/
 
 #include "beamModel.H"
 #include "postProcessingFile.H"
+#include "tableText.H"
 #include "beamEndFvPatchVectorField.H"
 #include "StringStream.H"
 
@@ -26,7 +28,7 @@ Description
 
 bool Foam::beamModel::endHolds
 (
-    const beam& b,
+    const label bi,
     const label e,
     const bool rotation
 ) const
@@ -35,7 +37,7 @@ bool Foam::beamModel::endHolds
     return
         refCast<const beamEndFvPatchVectorField>
         (
-            fld.boundaryField()[endPatch(b, e)]
+            fld.boundaryField()[endPatches_[2*bi + e]]
         ).holds() != beamEndFvPatchVectorField::hold::none;
 }
 
@@ -55,11 +57,12 @@ void Foam::beamModel::writeReactions()
             << " +n at the end (n, m of beamEnds.dat), zero where the"
             << " condition of W (R) or Theta (M) holds nothing" << nl
             << "# time";
-        for (const beam& b : beams_)
+        forAll(beams_, bi)
         {
+            const beam& b = beams_[bi];
             for (label e = 0; e < 2; ++e)
             {
-                if (!endHolds(b, e, false) && !endHolds(b, e, true))
+                if (!endHolds(bi, e, false) && !endHolds(bi, e, true))
                 {
                     continue;
                 }
@@ -77,16 +80,15 @@ void Foam::beamModel::writeReactions()
             postProcessingFile(mesh_.time(), "reactions.dat", os.str());
     }
 
-    OFstream& os = reactionsFile_();
-    os.precision(12);
-    os  << mesh_.time().value();
+    tableText row;
+    row << mesh_.time().value();
     forAll(beams_, bi)
     {
         const beam& b = beams_[bi];
         for (label e = 0; e < 2; ++e)
         {
-            const bool holdsW = endHolds(b, e, false);
-            const bool holdsTheta = endHolds(b, e, true);
+            const bool holdsW = endHolds(bi, e, false);
+            const bool holdsTheta = endHolds(bi, e, true);
             if (!holdsW && !holdsTheta)
             {
                 continue;
@@ -107,13 +109,12 @@ void Foam::beamModel::writeReactions()
                 holdsW ? vector(sign*n) : vector(Zero),
                 holdsTheta ? vector(sign*m) : vector(Zero)
             };
-            for (const vector& q : v)
-            {
-                os  << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
-            }
+            row << v[0] << v[1];
         }
     }
-    os  << endl;
+    row << '\n';
+    row.writeTo(reactionsFile_());
+    reactionsFile_->flush();
 }
 
 
@@ -176,9 +177,8 @@ void Foam::beamModel::writeEnds()
         endsFile_ = postProcessingFile(mesh_.time(), "beamEnds.dat", os.str());
     }
 
-    OFstream& os = endsFile_();
-    os.precision(12);
-    os  << mesh_.time().value();
+    tableText row;
+    row << mesh_.time().value();
     forAll(beams_, bi)
     {
         const beam& b = beams_[bi];
@@ -186,20 +186,13 @@ void Foam::beamModel::writeEnds()
         {
             const beam::endNode& node = b.end(e);
             const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
-            const vector v[4] =
-            {
-                node.r - b.r0End(e),
-                thetaEndStored_[bi][e],
-                f.n,
-                f.m
-            };
-            for (const vector& q : v)
-            {
-                os  << ' ' << q.x() << ' ' << q.y() << ' ' << q.z();
-            }
+            row << vector(node.r - b.r0End(e)) << thetaEndStored_[bi][e]
+                << f.n << f.m;
         }
     }
-    os  << endl;
+    row << '\n';
+    row.writeTo(endsFile_());
+    endsFile_->flush();
 }
 
 

@@ -13,9 +13,9 @@ Class
 
 Description
     The rows of one converged step of contacts.dat, built in a buffer with
-    the numbers as the streams write them at 12 digits (one stream call
-    per step instead of one per number: the contacts of the 8 pi twist are
-    100 000 rows), and the step's line of contactSummary.dat: the active
+    the numbers as the streams write them at 12 digits (tableText: one
+    stream call per step instead of one per number, the contacts of the
+    8 pi twist are 100 000 rows), and the step's line of contactSummary.dat: the active
     contacts of every kind, their smallest gap and largest normal force,
     the multiplier updates and the largest tangential (friction) force.
 
@@ -24,10 +24,7 @@ Description
 #ifndef contactTable_H
 #define contactTable_H
 
-#include "OFstream.H"
-#include "charconvNumPut.H"
-
-#include <string>
+#include "tableText.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,12 +36,9 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class contactTable
+:
+    public tableText
 {
-    // Private Data
-
-        std::string s_;
-
-
 public:
 
     // Public Data (the summary of the step)
@@ -70,34 +64,6 @@ public:
 
 
     // Member Functions
-
-        contactTable& operator<<(const double v)
-        {
-            char buf[64];
-            char* end = writeGeneral(buf, buf + sizeof(buf), v, 12);
-            s_.append(buf, end);
-            return *this;
-        }
-
-        contactTable& operator<<(const label v)
-        {
-            char buf[32];
-            char* end = writeInteger(buf, buf + sizeof(buf), v);
-            s_.append(buf, end);
-            return *this;
-        }
-
-        contactTable& operator<<(const std::string& text)
-        {
-            s_ += text;
-            return *this;
-        }
-
-        contactTable& operator<<(const char c)
-        {
-            s_ += c;
-            return *this;
-        }
 
         //- Count an active contact of gap g, normal force f and
         //- tangential force ft
@@ -133,13 +99,6 @@ public:
             is  >> nActive >> minGap >> maxForce >> updates >> maxTangential
                 >> rows;
             s_.swap(rows);
-        }
-
-        //- Write the rows so far to os and start again
-        void writeTo(OFstream& os)
-        {
-            os.stdStream().write(s_.data(), s_.size());
-            s_.clear();
         }
 };
 
