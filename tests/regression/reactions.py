@@ -23,10 +23,16 @@ end, n and m the end face's resultants of beamEnds.dat).
   as shipped, 60 steps, beam2 pushed onto beam1): at every step the two
   end reactions of beam1 plus the contact force on beam1 (contacts.dat;
   (fx fy fz) is the force on beamA, beam1 in this case, which the test
-  checks) sum to zero within 1e-9 of the contact force (measured 1.3e-10:
-  the last Newton iteration takes the residual far below its tolerance
-  1e-5 N); so do beam2's reactions minus it (measured 3.5e-10; the force
-  on beam2 is the opposite one)."""
+  checks) sum to the sum of beam1's cell force residuals, so to within
+  sqrt(27) |R| (Cauchy-Schwarz over its 27 cells, |R| the step's
+  converged residual norm of newton.dat, about 2e-7 N: the last Newton
+  iteration takes it far below its tolerance 1e-5 N; measured at most
+  0.8 |R|, 1.4e-7 N); so do beam2's reactions minus it (the force on
+  beam2 is the opposite one). At the last step (contact force 43885 N)
+  that is within 1e-9 of the contact force (measured 3e-12). (A limit of
+  1e-9 of the contact force at every step is below the round-off floor
+  at the first steps: 3.4e-8 N at t = 0.1, f = 34 N, against |R| =
+  2e-7 N; whether it held decided the last iteration's round-off.)"""
 
 import math
 import os
@@ -103,22 +109,31 @@ check(len(r["time"]) == 60 and len(contacts) == 60
       "perpendicular beams: %d steps, %d contact rows, beamA %s"
       % (len(r["time"]), len(contacts),
          sorted(set(c["beamA"] for c in contacts))))
-worst1 = worst2 = 0
+newton = bc.table(case, "newton.dat")
+residual = dict(zip(newton["time"], newton["residual"]))
+nCells = 27
+worst = [0.0, 0.0]
+last = [0.0, 0.0]
 for i, t in enumerate(r["time"]):
     f = [0.0, 0.0, 0.0]
     for c in contacts:
         if abs(c["time"] - t) < 1e-12:
             sign = 1 if c["beamA"] == "beam1" else -1
             f = [a + sign*c["f" + x] for a, x in zip(f, "xyz")]
-    sum1 = [a + b + c for a, b, c in
-            zip(vec(r, "beam1_start_R", i), vec(r, "beam1_end_R", i), f)]
-    sum2 = [a + b - c for a, b, c in
-            zip(vec(r, "beam2_start_R", i), vec(r, "beam2_end_R", i), f)]
-    worst1 = max(worst1, norm(sum1)/norm(f))
-    worst2 = max(worst2, norm(sum2)/norm(f))
-check(worst1 < 1e-9 and worst2 < 1e-9,
+    R = [v for s, v in residual.items() if abs(s - t) < 1e-12][0]
+    for k, (beam, sign) in enumerate((("beam1", 1), ("beam2", -1))):
+        total = [a + b + sign*c for a, b, c in
+                 zip(vec(r, beam + "_start_R", i), vec(r, beam + "_end_R", i),
+                     f)]
+        worst[k] = max(worst[k], norm(total)/(math.sqrt(nCells)*R))
+        last[k] = norm(total)/norm(f)
+check(max(worst) <= 1,
       "perpendicular beams: beam1's end reactions + contact force on beam1"
-      " = 0 at every step within %.1e of the contact force, beam2's minus"
-      " it within %.1e (limit 1e-9); at t = 6 the contact force is %.6g N"
-      % (worst1, worst2, norm(f)))
+      " = 0 at every step within %.2f of sqrt(%d) |R| of the step, beam2's"
+      " minus it within %.2f (limit 1: the sum of the cells' residuals)"
+      % (worst[0], nCells, worst[1]))
+check(max(last) < 1e-9,
+      "perpendicular beams at t = 6 (contact force %.6g N): the sums within"
+      " %.1e and %.1e of the contact force (limit 1e-9)"
+      % (norm(f), last[0], last[1]))
 check.done()
