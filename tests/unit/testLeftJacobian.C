@@ -13,6 +13,9 @@ Description
     (namespace Foam::rotation, src/beamContact/rotation/rotationTools.H):
     the Jacobian against central finite differences of exp, and the
     inverse against the Jacobian. Tolerances are stated at each check.
+    halfAngleMaps (a beam face's three maps at once) must give the values of
+    exp(gamma v), leftJacobian(gamma v) and leftJacobianInverse(v) bit for
+    bit.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,6 +25,8 @@ Description
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
 using namespace Foam;
 using namespace Foam::unitTest;
@@ -159,6 +164,58 @@ TEST_CASE("leftJacobianInverse is the inverse of leftJacobian", "[rotation]")
         CHECK(std::fabs(p(Jinv) + 0.5) < 1e-11);
         CHECK(std::fabs(q(Jinv) - double(dRef)) < 1e-11);
     }
+}
+
+
+TEST_CASE
+(
+    "halfAngleMaps gives exp, leftJacobian and its inverse bit for bit",
+    "[rotation]"
+)
+{
+    // Angles on both sides of the series' threshold 1e-3 (of |gamma v| and
+    // of |v|: 1e-3 <= |v| < 2e-3 has the half angle below it) up to near
+    // pi, gamma of the end faces (0, 1), of the interior faces (1/2) and
+    // another; random axes. No tolerance: memcmp of the 9 components.
+    std::mt19937_64 rnd(20261224);
+    std::uniform_real_distribution<double> component(-1, 1);
+    const auto same = [](const tensor& A, const tensor& B)
+    {
+        return std::memcmp(A.cdata(), B.cdata(), 9*sizeof(scalar)) == 0;
+    };
+    label checked = 0, different = 0;
+    for
+    (
+        const scalar t
+      : {0.0, 1e-12, 1e-4, 9.99e-4, 1e-3, 1.5e-3, 1.999e-3, 2e-3, 2.001e-3,
+         1e-2, 0.1, 0.5, 1.0, 2.0, 3.0, 3.14}
+    )
+    {
+        for (const scalar gamma : {0.0, 0.5, 1.0, 0.3})
+        {
+            for (label k = 0; k < 50; ++k)
+            {
+                vector n(component(rnd), component(rnd), component(rnd));
+                n /= mag(n);
+                const vector v(t*n);
+                tensor E, J, Jinv;
+                rotation::halfAngleMaps(v, gamma, E, J, Jinv);
+                ++checked;
+                if
+                (
+                    !same(E, rotation::exp(gamma*v))
+                 || !same(J, rotation::leftJacobian(gamma*v))
+                 || !same(Jinv, rotation::leftJacobianInverse(v))
+                )
+                {
+                    ++different;
+                }
+            }
+        }
+    }
+    INFO(checked << " angles and axes, " << different << " different");
+    CHECK(checked == 3200);
+    CHECK(different == 0);
 }
 
 

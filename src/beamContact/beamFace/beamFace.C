@@ -51,8 +51,18 @@ void Foam::beamFace::evaluate
 {
     using rotation::spin;
 
+    // exp(gamma theta), and for the Jacobian J(gamma theta), J^-1(theta)
     const vector theta = rotation::log(LambdaL.T() & LambdaR);
-    Lambda = LambdaL & rotation::exp(gamma*theta);
+    tensor E, J, Jinv;
+    if (jacobian)
+    {
+        rotation::halfAngleMaps(theta, gamma, E, J, Jinv);
+    }
+    else
+    {
+        E = rotation::exp(gamma*theta);
+    }
+    Lambda = LambdaL & E;
     dr = (rR - rL)/Lf;
 
     Gamma = (Lambda.T() & dr) - Gamma0;
@@ -72,9 +82,8 @@ void Foam::beamFace::evaluate
     const tensor cn = Lambda & CNd & Lambda.T();
 
     // dtheta = D (dpsi_R - dpsi_L);  dpsi_f = (I - B) dpsi_L + B dpsi_R
-    const tensor D = rotation::leftJacobianInverse(theta) & LambdaL.T();
-    const tensor B =
-        gamma*(LambdaL & rotation::leftJacobian(gamma*theta) & D);
+    const tensor D = Jinv & LambdaL.T();
+    const tensor B = gamma*(LambdaL & J & D);
     const tensor IB = tensor::I - B;
 
     const tensor nHat = spin(n);

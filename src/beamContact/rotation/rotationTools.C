@@ -24,8 +24,16 @@ License
 namespace
 {
     // Coefficients a = sin t/t, b = (1 - cos t)/t^2, c = (t - sin t)/t^3,
-    // by series below a small angle to keep full precision
-    void expCoeffs(const double t, double& a, double& b, double& c)
+    // by series below a small angle to keep full precision; from sin t and
+    // cos t where the caller has them
+    void expCoeffs
+    (
+        const double t,
+        double& a,
+        double& b,
+        double& c,
+        const double* sinCos = nullptr
+    )
     {
         const double t2 = t*t;
         if (t < 1e-3)
@@ -36,11 +44,26 @@ namespace
         }
         else
         {
-            const double s = ::sin(t);
+            const double s = sinCos ? sinCos[0] : ::sin(t);
             a = s/t;
-            b = (1.0 - ::cos(t))/t2;
+            b = (1.0 - (sinCos ? sinCos[1] : ::cos(t)))/t2;
             c = (t - s)/(t2*t);
         }
+    }
+
+    // d of J^-1 = I - S/2 + d S^2: (1 - (t/2) cot(t/2))/t^2, by series
+    // below a small angle; from sin(t/2) and cos(t/2) where the caller has
+    // them
+    double inverseCoeff(const double t, const double* sinCosHalf = nullptr)
+    {
+        if (t < 1e-3)
+        {
+            const double t2 = t*t;
+            return 1.0/12.0 + t2/720.0 + t2*t2/30240.0;
+        }
+        const double s = sinCosHalf ? sinCosHalf[0] : ::sin(0.5*t);
+        const double c = sinCosHalf ? sinCosHalf[1] : ::cos(0.5*t);
+        return (1.0 - 0.5*t*c/s)/(t*t);
     }
 }
 
@@ -132,19 +155,44 @@ Foam::tensor Foam::rotation::leftJacobian(const vector& v)
 Foam::tensor Foam::rotation::leftJacobianInverse(const vector& v)
 {
     // J^-1 = I - S/2 + (1/t^2)(1 - (t/2) cot(t/2)) S^2
-    const double t = mag(v);
     const tensor S(spin(v));
-    double d;
-    if (t < 1e-3)
+    return tensor::I - 0.5*S + inverseCoeff(mag(v))*(S & S);
+}
+
+
+void Foam::rotation::halfAngleMaps
+(
+    const vector& v,
+    const scalar gamma,
+    tensor& E,
+    tensor& J,
+    tensor& Jinv
+)
+{
+    // gamma = 1/2: |gamma v| = |v|/2 exactly (scaling by a power of two
+    // commutes with the roundings), so the sine and cosine of the one are
+    // those of the half of the other
+    const vector u(gamma*v);
+    const double tu = mag(u);
+    const double t = mag(v);
+    double sinCos[2];
+    const bool shared = gamma == 0.5 && tu >= 1e-3;
+    if (shared)
     {
-        const double t2 = t*t;
-        d = 1.0/12.0 + t2/720.0 + t2*t2/30240.0;
+        sinCos[0] = ::sin(tu);
+        sinCos[1] = ::cos(tu);
     }
-    else
-    {
-        d = (1.0 - 0.5*t*::cos(0.5*t)/::sin(0.5*t))/(t*t);
-    }
-    return tensor::I - 0.5*S + d*(S & S);
+    double a, b, c;
+    expCoeffs(tu, a, b, c, shared ? sinCos : nullptr);
+    const tensor Su(spin(u));
+    const tensor Su2(Su & Su);
+    E = tensor::I + a*Su + b*Su2;
+    J = tensor::I + b*Su + c*Su2;
+
+    const tensor S(spin(v));
+    Jinv =
+        tensor::I - 0.5*S
+      + inverseCoeff(t, shared && 0.5*t == tu ? sinCos : nullptr)*(S & S);
 }
 
 

@@ -95,6 +95,19 @@ tensor leftJacobian(const vector& v);
 //- Inverse of the left Jacobian of the exponential map
 tensor leftJacobianInverse(const vector& v);
 
+//- exp(gamma v), leftJacobian(gamma v) and leftJacobianInverse(v) at once,
+//- bit for bit the values of the three: where gamma = 1/2 (an interior face
+//- of a beam, whose rotation is that of the half angle) all three take one
+//- sine and one cosine of the half angle, instead of three of each
+void halfAngleMaps
+(
+    const vector& v,
+    const scalar gamma,
+    tensor& E,
+    tensor& J,
+    tensor& Jinv
+);
+
 //- Closest rotation tensor to R (removes round-off drift)
 tensor orthonormalise(const tensor& R);
 
