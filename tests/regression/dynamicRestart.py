@@ -20,9 +20,11 @@ tests/regression/beamImpact.py) restarted at t = 0.013 s, where a
 contact holds with a multiplier (484 N), to t = 0.018 s: also the multipliers
 (lambda of uniform/contactState at t = 0.018 s and in the times written
 between, relative to the largest) as the straight run's (1e-8). And
-restarted at t = 0.0135 s, after the last contact (0.0110 s), where the
-pair is tracked but inactive, to t = 0.018 s (the beams touch again at
-0.0165 s): the same checks. Before the step-owned system dropped the
+restarted at t = 0.0142 s, where the pair is tracked but inactive (the
+nested updates keep the contact chattering from 0.0121 s; it is inactive
+from 0.0135 to 0.0148 s: a restart time amid that gap, so that a change
+of the round-off, which shifts the chatter by a few 1e-5 s, keeps it
+inactive), to t = 0.018 s: the same checks. Before the step-owned system dropped the
 blocks a dynamic assembly did not use, that restart differed (U by
 1.2e-2 m/s at 0.018 s): the straight run kept the old contact's blocks in
 the pattern, the restart did not, so the elimination orders differed by
@@ -116,7 +118,7 @@ def tracked(case, t):
 
 for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
                     ("augmentedLagrangian", "0.013", "0.018"),
-                    ("augmentedLagrangian", "0.0135", "0.018")):
+                    ("augmentedLagrangian", "0.0142", "0.018")):
     tag = "" if law == "linearPenalty" else "ALM" + t0.replace(".", "")
     entries = [("system/controlDict", "endTime", t1)]
     straight = bc.prepare("dynamics/beamImpact",
@@ -168,8 +170,8 @@ for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
             dl = (float("inf") if len(la) != len(lb) else
                   max([dl] + [abs(x - y) for x, y in zip(la, lb)]))
     # At 0.013 s a contact holds (with a multiplier for the augmented
-    # Lagrangian); at 0.0135 s, after the last contact at 0.0110 s, the
-    # pair is tracked but inactive (no multiplier)
+    # Lagrangian); at 0.0142 s, between two contacts, the pair is tracked
+    # but inactive (no multiplier)
     pairs, on = tracked(case, t0)
     if t0 == "0.013":
         held = active >= 1 and (law == "linearPenalty"
