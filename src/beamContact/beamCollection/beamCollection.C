@@ -146,6 +146,14 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
     tmp<pointField> tpts(new pointField(nPoints));
     pointField& pts = tpts.ref();
 
+    // The sections' polygon: cos and sin of its angles, once
+    List<FixedList<scalar, 2>> polygon(nSides_);
+    forAll(polygon, k)
+    {
+        const scalar phi = constant::mathematical::twoPi*k/nSides_;
+        polygon[k] = FixedList<scalar, 2>({::cos(phi), ::sin(phi)});
+    }
+
     // (a parallel run: of this rank's beams, the others' left zero)
     vectorField centres;
     tensorField triads;
@@ -165,10 +173,8 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
             const vector d3 = triads[j] & vector(0, 0, 1);
             for (label k = 0; k < nSides_; ++k)
             {
-                const scalar phi =
-                    constant::mathematical::twoPi*k/nSides_;
                 pts[pointIndex(bi, j, k)] =
-                    centres[j] + R*(::cos(phi)*d2 + ::sin(phi)*d3);
+                    centres[j] + R*(polygon[k][0]*d2 + polygon[k][1]*d3);
             }
         }
     }
