@@ -22,7 +22,11 @@ Description
     (h = 1e-6, relative 1e-6 per kind of block, as tests/tangentCheck) at
     deformed states, for a point contact at 60 degrees, a line contact
     (s held at a slave cell centre) and a self-contact of a figure-eight
-    beam (A and B the same curve at parameters far apart).
+    beam (A and B the same curve at parameters far apart). A kernel
+    evaluated (without forces) in memory filled with NaN has every value
+    that the nested multiplier update's stencil reads of it defined (the
+    unit multiplier's force d + dFtdN, the node weights, the gap gradient):
+    a pair read at a restart is evaluated, not forced, and updated.
 
 \*---------------------------------------------------------------------------*/
 
@@ -32,6 +36,9 @@ Description
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <new>
 #include <string>
 
 using namespace Foam;
@@ -273,6 +280,54 @@ TEST_CASE("pointContact: derivatives against finite differences",
         b.setState(w2, theta2);
         checkDerivatives(beams(), c);
     }
+}
+
+
+TEST_CASE
+(
+    "pointContact: an evaluation without forces defines the stencil's values",
+    "[contactKernel]"
+)
+{
+    autoPtr<beamCollection> beams
+    (
+        makeBeams
+        (
+            beamEntries("A", 10, "(-0.5 0 0)", "(1 0 0)", 1, 0.01)
+          + beamEntries("B", 10, "(0.123 -0.37 0.025)", "(0 1 0)", 1, 0.02)
+        )
+    );
+    const hermiteCentreline A((*beams)[0]), B((*beams)[1]);
+    scalar s = 0.4, u = 0.6;
+    bool endA = true, endB = true;
+    REQUIRE(pointContact::closestPoints(A, B, s, u, endA, endB));
+
+    // The kernel in memory of NaNs, as a pair's new storage may hold
+    // anything (beamToBeamContact::track)
+    alignas(pointContact) unsigned char memory[sizeof(pointContact)];
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i + sizeof(double) <= sizeof(memory);
+        i += sizeof(double))
+    {
+        std::memcpy(memory + i, &nan, sizeof(double));
+    }
+    pointContact& k = *new (memory) pointContact;
+    k.evaluate(A, B, s, u, 0.01, 0.02, vector(0, 0, 1), endA, endB);
+
+    FixedList<vector, pointContact::maxNodes> dgdp, dgdpsi;
+    k.gapGradient(dgdp, dgdpsi);
+    bool defined = !k.forced && std::isfinite(mag(k.d + k.dFtdN));
+    for (label n = 0; n < k.nNodes; ++n)
+    {
+        defined =
+            defined && std::isfinite(k.W[n]) && std::isfinite(k.T[n])
+         && std::isfinite(mag(k.t[n])) && std::isfinite(mag(dgdp[n]))
+         && std::isfinite(mag(dgdpsi[n]));
+    }
+    INFO("dFtdN = " << str(k.dFtdN) << ", " << k.nNodes << " nodes");
+    CHECK(defined);
+    CHECK(k.dFtdN == vector::zero);
+    k.~pointContact();
 }
 
 

@@ -60,7 +60,12 @@ void Foam::pointContact::evaluate
 {
     endA = endOfA;
     endB = endOfB;
+
+    // No force yet (forces): nor its friction derivative, which the
+    // nested update's stencil reads of every pair it updates, forced or
+    // not (a pair read at a restart and not forced since had none)
     forced = false;
+    dFtdN = Zero;
     A.evaluate(s, a);
     B.evaluate(u, b);
     if (endA)
