@@ -20,11 +20,17 @@ Cases (each a short run under memcheck, --error-exitcode):
 - the same from t = 0 for two steps (pairs found and updated in the same
   step);
 - stickSlip (Coulomb friction, the stick state read at the restart), run
-  to t = 1 and restarted under memcheck for two steps.
+  to t = 1 and restarted under memcheck for two steps;
+- net5x5 on 2 ranks with schurComplement for five steps, each rank under
+  memcheck with Open MPI's suppressions: no report with a frame of ours
+  (PMIx's own report of a writev is not ours).
 Each must exit 0 with no memcheck error (the error count of its summary
 0, its log free of 'uninitialised'). Without the kernel's reset of dFtdN
-the first case has 314 errors; the other two are clean either way (about
-25 s in all)."""
+the first case has 314 errors; the next two are clean either way. Without
+beamCollection::points zeroing the other ranks' points (its contract)
+each rank of the last has a report in beamModel::checkPoints, whose
+tolerance took the largest coordinate of all points: the check of the
+mesh points was as wide as the heap made it (about 45 s in all)."""
 
 import os
 import re
@@ -104,5 +110,29 @@ case = bc.prepare("friction/stickSlip", "memcheck_stickSlip",
                   [("system/controlDict", "writeInterval", 2)])
 report("stickSlip (Coulomb friction), restart at 1",
        restart(case, 1, 1.1), "1.1")
+
+case = bc.prepare("pointContact/net5x5", "memcheck_net5x5parallel",
+                  [("system/controlDict", "endTime", 0.05),
+                   ("system/fvSolution", "linearSolver", "schurComplement")])
+bc.write_decompose_dict(case, 2)
+bc.run(case, ("beamMesh", "beamDecompose", "decomposePar"))
+supp = "/usr/share/openmpi/openmpi-valgrind.supp"
+cmd = bc.mpirun(2) + ["valgrind", "-q", "--log-file=%s/vg.%%q{"
+                      "OMPI_COMM_WORLD_RANK}.log" % case]
+if os.path.exists(supp):
+    cmd.append("--suppressions=" + supp)
+with open(os.path.join(case, "log.memcheck"), "w") as f:
+    rc = subprocess.call(cmd + ["beamContactFoam", "-parallel", "-case",
+                                case], stdout=f, stderr=subprocess.STDOUT)
+ours = []
+for r in range(2):
+    path = os.path.join(case, "vg.%d.log" % r)
+    text = open(path).read() if os.path.exists(path) else "missing"
+    ours.append(len(re.findall(r"Foam::|beamContactFoam", text)))
+last = bc.times(os.path.join(case, "processor0"))[-1]
+check(rc == 0 and ours == [0, 0] and last == "0.05",
+      "net5x5 on 2 ranks (schurComplement) to t = 0.05: exit %d, frames of"
+      " ours in the ranks' memcheck reports %s, last time %s"
+      % (rc, ours, last))
 
 check.done()

@@ -143,7 +143,7 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
         nPoints += (operator[](bi).nCells() + 1)*nSides_;
     }
 
-    tmp<pointField> tpts(new pointField(nPoints));
+    tmp<pointField> tpts(new pointField(nPoints, Zero));
     pointField& pts = tpts.ref();
 
     // The sections' polygon: cos and sin of its angles, once
