@@ -83,12 +83,14 @@ def restart(case, t0, t1):
     return memcheck(case)
 
 
-def report(name, result, t):
+def report(name, case, result, t):
+    """The check of a case's run under memcheck, which should reach t."""
     rc, errors, text = result
+    last = bc.times(case)[-1]
     check(rc == 0 and errors == 0 and "uninitialised" not in text
-          and bc.times(case)[-1] == t,
+          and last == t,
           "%s: exit %d, %d memcheck errors, last time %s (expected %s)"
-          % (name, rc, errors, bc.times(case)[-1], t))
+          % (name, rc, errors, last, t))
 
 
 case = bc.prepare("lineContact/twistTwoBeams2pi", "memcheck_twistRestart",
@@ -96,7 +98,7 @@ case = bc.prepare("lineContact/twistTwoBeams2pi", "memcheck_twistRestart",
                    ("system/controlDict", "writeInterval", 2)])
 alm(case)
 report("twistTwoBeams2pi, nested augmented Lagrangian, restart at 0.5",
-       restart(case, 0.5, 0.6), "0.6")
+       case, restart(case, 0.5, 0.6), "0.6")
 
 case = bc.prepare("lineContact/twistTwoBeams2pi", "memcheck_twistStart",
                   [("system/fvSolution", "maxIterations", 500),
@@ -104,12 +106,12 @@ case = bc.prepare("lineContact/twistTwoBeams2pi", "memcheck_twistStart",
 alm(case)
 bc.run(case, ("beamMesh",))
 report("twistTwoBeams2pi, nested augmented Lagrangian, t = 0 to 0.1",
-       memcheck(case), "0.1")
+       case, memcheck(case), "0.1")
 
 case = bc.prepare("friction/stickSlip", "memcheck_stickSlip",
                   [("system/controlDict", "writeInterval", 2)])
 report("stickSlip (Coulomb friction), restart at 1",
-       restart(case, 1, 1.1), "1.1")
+       case, restart(case, 1, 1.1), "1.1")
 
 case = bc.prepare("pointContact/net5x5", "memcheck_net5x5parallel",
                   [("system/controlDict", "endTime", 0.05),

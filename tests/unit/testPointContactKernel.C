@@ -44,20 +44,30 @@ Description
 using namespace Foam;
 using namespace Foam::unitTest;
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A along x through the origin, B along y at x = 0.123, z = 0.025: the
+//- closest points at s = 0.623, u = 0.37
+autoPtr<beamCollection> perpendicularBeams()
+{
+    return makeBeams
+    (
+        beamEntries("A", 10, "(-0.5 0 0)", "(1 0 0)", 1, 0.01)
+      + beamEntries("B", 10, "(0.123 -0.37 0.025)", "(0 1 0)", 1, 0.02)
+    );
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * * Tests * * * * * * * * * * * * * * * * * //
 
 TEST_CASE("pointContact: perpendicular straight beams", "[contactKernel]")
 {
-    // A along x through the origin, B along y at x = 0.123, z = 0.025:
-    // the closest points at s = 0.623, u = 0.37
-    autoPtr<beamCollection> beams
-    (
-        makeBeams
-        (
-            beamEntries("A", 10, "(-0.5 0 0)", "(1 0 0)", 1, 0.01)
-          + beamEntries("B", 10, "(0.123 -0.37 0.025)", "(0 1 0)", 1, 0.02)
-        )
-    );
+    autoPtr<beamCollection> beams(perpendicularBeams());
     const hermiteCentreline A((*beams)[0]), B((*beams)[1]);
 
     scalar s = 0.4, u = 0.6;
@@ -289,14 +299,7 @@ TEST_CASE
     "[contactKernel]"
 )
 {
-    autoPtr<beamCollection> beams
-    (
-        makeBeams
-        (
-            beamEntries("A", 10, "(-0.5 0 0)", "(1 0 0)", 1, 0.01)
-          + beamEntries("B", 10, "(0.123 -0.37 0.025)", "(0 1 0)", 1, 0.02)
-        )
-    );
+    autoPtr<beamCollection> beams(perpendicularBeams());
     const hermiteCentreline A((*beams)[0]), B((*beams)[1]);
     scalar s = 0.4, u = 0.6;
     bool endA = true, endB = true;
