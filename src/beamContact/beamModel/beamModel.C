@@ -95,18 +95,26 @@ Foam::beamModel::outputField
 }
 
 
-Foam::label Foam::beamModel::endPatch(const beam& b, const label e) const
+void Foam::beamModel::findEndPatches()
 {
-    const word name(b.name() + (e == 0 ? "_start" : "_end"));
-    const label patchi = mesh_.boundaryMesh().findPatchID(name);
-    if (patchi < 0)
+    forAll(beams_, bi)
     {
-        FatalIOErrorInFunction(properties_)
-            << "Patch " << name << " of beam " << b.name() << " is missing"
-            << " from the mesh. Run beamMesh after changing "
-            << properties_.name() << nl << exit(FatalIOError);
+        const beam& b = beams_[bi];
+        for (label e = 0; e < 2; ++e)
+        {
+            const word name(b.name() + (e == 0 ? "_start" : "_end"));
+            const label patchi = mesh_.boundaryMesh().findPatchID(name);
+            if (patchi < 0)
+            {
+                FatalIOErrorInFunction(properties_)
+                    << "Patch " << name << " of beam " << b.name()
+                    << " is missing from the mesh. Run beamMesh after"
+                    << " changing " << properties_.name() << nl
+                    << exit(FatalIOError);
+            }
+            endPatches_[2*bi + e] = patchi;
+        }
     }
-    return patchi;
 }
 
 
@@ -158,6 +166,7 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     dictionaryChecks::checkDuplicates(properties_, IOdictionary::typeName);
     startParallel();
     checkMesh();
+    findEndPatches();
     const bool referencePoints =
         mesh.pointsInstance() == mesh.time().constant();
     if (referencePoints)
@@ -205,10 +214,8 @@ Foam::beamModel::beamModel(const fvMesh& mesh)
     forAll(beams_, bi)
     {
         beam& b = beams_[bi];
-        const label s = endPatch(b, 0);
-        const label e = endPatch(b, 1);
-        endPatches_[2*bi] = s;
-        endPatches_[2*bi + 1] = e;
+        const label s = endPatch(bi, 0);
+        const label e = endPatch(bi, 1);
         typedef beamEndFvPatchVectorField bc;
         b.setEnds
         (

@@ -115,7 +115,7 @@ class beamModel
         //- mesh (pointProcAddressing; empty in a serial run)
         labelList pointAddressing_;
 
-        //- Per beam the patch indices of its start and end
+        //- Per beam the patch indices of its start and end (findEndPatches)
         labelList endPatches_;
 
         //- Of the last assembly, over all ranks: the largest face force
@@ -171,8 +171,15 @@ class beamModel
         //- Theta as read
         void readExactState();
 
-        //- Patch index of an end patch of a beam
-        label endPatch(const beam& b, const label e) const;
+        //- The end patches of every beam (endPatches_); an error naming a
+        //- missing one
+        void findEndPatches();
+
+        //- Patch index of end e of beam bi
+        label endPatch(const label bi, const label e) const
+        {
+            return endPatches_[2*bi + e];
+        }
 
         //- Does the W (translation) or Theta (rotation) condition of end e
         //- of beam bi hold a component (of its displacement, rotation)?

@@ -116,11 +116,11 @@ Foam::scalar Foam::beamModel::prescribedRotationChange
 ) const
 {
     scalar change = 0;
-    for (const beam& b : beams_)
+    forAll(beams_, bi)
     {
         for (label e = 0; e < 2; ++e)
         {
-            const label patchi = endPatch(b, e);
+            const label patchi = endPatch(bi, e);
             const beamEndFvPatchVectorField& bc =
                 refCast<const beamEndFvPatchVectorField>
                 (

@@ -80,7 +80,7 @@ void Foam::beamModel::updateFields()
         const beam& b = beams_[bi];
         for (label e = 0; e < 2 && beams_.local(bi); ++e)
         {
-            const label patchi = endPatch(b, e);
+            const label patchi = endPatch(bi, e);
             const beam::endNode& node = b.end(e);
             const beamFace& f = b.faces()[e == 0 ? 0 : b.nCells()];
 

@@ -77,7 +77,7 @@ Foam::List<Foam::vector> Foam::beamModel::allEnds
             for (label e = 0; e < 2; ++e)
             {
                 ends[2*bi + e] =
-                    field.boundaryField()[endPatch(beams_[bi], e)][0];
+                    field.boundaryField()[endPatch(bi, e)][0];
             }
         }
     }

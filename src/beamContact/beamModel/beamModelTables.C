@@ -37,7 +37,7 @@ bool Foam::beamModel::endHolds
     return
         refCast<const beamEndFvPatchVectorField>
         (
-            fld.boundaryField()[endPatches_[2*bi + e]]
+            fld.boundaryField()[endPatch(bi, e)]
         ).holds() != beamEndFvPatchVectorField::hold::none;
 }
 
@@ -114,7 +114,6 @@ void Foam::beamModel::writeReactions()
     }
     row << '\n';
     row.writeTo(reactionsFile_());
-    reactionsFile_->flush();
 }
 
 
@@ -192,7 +191,6 @@ void Foam::beamModel::writeEnds()
     }
     row << '\n';
     row.writeTo(endsFile_());
-    endsFile_->flush();
 }
 
 

@@ -86,10 +86,12 @@ public:
             return *this << ' ' << v.x() << ' ' << v.y() << ' ' << v.z();
         }
 
-        //- Write the text so far to os and start again
+        //- Write the text so far to os (flushed: a run killed later keeps
+        //- the rows) and start again
         void writeTo(OFstream& os)
         {
             os.stdStream().write(s_.data(), s_.size());
+            os.flush();
             s_.clear();
         }
 };

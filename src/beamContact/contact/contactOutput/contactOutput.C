@@ -91,9 +91,7 @@ void Foam::contactOutput::writeStep(const Time& runTime)
         );
     }
 
-    OFstream& os = contactsFile_();
-    rows.writeTo(os);
-    os.flush();
+    rows.writeTo(contactsFile_());
 
     OFstream& sum = summaryFile_();
     sum.precision(12);

@@ -79,9 +79,7 @@ public:
         //- end of the row
         void endRow(const vector& ft, const bool slip)
         {
-            *this
-                << ' ' << ft.x() << ' ' << ft.y() << ' ' << ft.z() << ' '
-                << label(slip) << '\n';
+            *this << ft << ' ' << label(slip) << '\n';
         }
 
         //- Send the summary and the rows so far to another rank (a

@@ -40,8 +40,7 @@ void Foam::beamToBeamContact::writeRows
         rows<< runTime.value() << ' ' << kind(p).rowName() << ' ' 
             << beams_[p.beamA].name() << ' ' << cA << ' ' << xiA << ' '
             << beams_[p.beamB].name() << ' ' << cB << ' ' << xiB << ' '
-            << k.gap << ' ' << f << ' '
-            << k.F.x() << ' ' << k.F.y() << ' ' << k.F.z();
+            << k.gap << ' ' << f << k.F;
         rows.endRow(k.Ft, k.slip);
         rows.count(k.gap, f, k.Ft);
     }

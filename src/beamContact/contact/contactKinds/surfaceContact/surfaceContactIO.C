@@ -38,8 +38,7 @@ void Foam::surfaceContact::writeRows
         rows<< runTime.value() << kind
             << beams_[p.beam].name() << ' ' << p.cell << ' ' << 0.0 << ' '
             << surfaces_[p.surface].name() << ' ' << p.nearest.index << ' '
-            << 0.0 << ' ' << p.gap << ' ' << f << ' '
-            << p.F.x() << ' ' << p.F.y() << ' ' << p.F.z();
+            << 0.0 << ' ' << p.gap << ' ' << f << p.F;
         rows.endRow(p.Ft, p.slip);
         rows.count(p.gap, f, p.Ft);
     }
