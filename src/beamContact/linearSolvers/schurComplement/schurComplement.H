@@ -152,11 +152,25 @@ class schurComplement
         List<List<labelPair>> received_;
         List<labelList> slots_;
 
+        //- Per rank: the positions its slots were found for, and were
+        //- positions received since?
+        List<List<labelPair>> slotsFor_;
+        boolList slotsStale_;
+
         //- Per rank: the values of the blocks last received from it (36 per
         //- block); and where the values of each block of local_ are for
         //- its factorisation (in this rank's system, a message, local_)
         List<scalarList> values_;
         List<const beamSystem::block*> sources_;
+
+        //- The blocks of local_ of several parts, summed in the ranks'
+        //- order: (-1 - block, the first part) copied, (block, a part)
+        //- added; those of none, zero; and the storage of the parts'
+        //- values (this rank's system, the messages) they were found for
+        typedef std::pair<label, const beamSystem::block*> sumPart;
+        DynamicList<sumPart> sums_;
+        DynamicList<label> zeros_;
+        List<const void*> sourcesFor_;
 
         //- The partial factorisation of local_
         blockLU interior_;
@@ -227,6 +241,9 @@ class schurComplement
         //- Send every block to the rank whose interior it touches; fill
         //- local_ and the separator marks (schurComplementExchange.C)
         void exchange(const beamSystem& system);
+
+        //- The blocks of local_ of several parts (sums_) and of none
+        void addParts(UList<beamSystem::block>& B) const;
 
         //- Separator rank: the separator system of the gathered parts of
         //- the Schur complement (rank by rank: its separator cells, the

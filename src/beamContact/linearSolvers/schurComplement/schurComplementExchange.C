@@ -105,6 +105,10 @@ void Foam::beamLinearSolvers::schurComplement::setLocalCells
         {
             s.clear();
         }
+        for (List<labelPair>& P : slotsFor_)
+        {
+            P.clear();
+        }
     }
     isInterface_.setSize(n);
     forAll(localCells_, l)
@@ -132,6 +136,8 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     sentFor_.setSize(nProcs, labelPair(-1, -1));
     received_.setSize(nProcs);
     slots_.setSize(nProcs);
+    slotsFor_.setSize(nProcs);
+    slotsStale_.setSize(nProcs, true);
 
     // The rank of each block: that of its interior cell, else (between
     // separator cells) this one. A block joining two ranks' interiors
@@ -200,7 +206,7 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     if (sentFor_[me] != version)
     {
         received_[me] = positionsTo(me);
-        slots_[me].clear();
+        slotsStale_[me] = true;
         newPositions = true;
     }
     if (Pstream::parRun())
@@ -237,7 +243,7 @@ void Foam::beamLinearSolvers::schurComplement::exchange
                 if (resent)
                 {
                     is >> received_[p];
-                    slots_[p].clear();
+                    slotsStale_[p] = true;
                     newPositions = true;
                 }
                 labelList S;
@@ -259,9 +265,11 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     sentFor_[me] = version;
 
     // The cells of this rank's system
+    bool sourcesHold = true;
     if (newPositions || !local_.valid() || renewLocal_)
     {
         setLocalCells(system.nCells());
+        sourcesHold = false;
     }
 
     // The values of its blocks: the slot of each received block found once
@@ -273,10 +281,20 @@ void Foam::beamLinearSolvers::schurComplement::exchange
     {
         const List<labelPair>& P = received_[p];
         labelList& slot = slots_[p];
-        if (slot.size() != P.size())
+        if (slotsStale_[p] || slot.size() != P.size())
         {
+            // The positions as before keep their slots: blocks are appended
+            // to the systems, so new positions mostly follow the old ones
+            sourcesHold = false;
+            const List<labelPair>& before = slotsFor_[p];
+            const label n = min(min(before.size(), slot.size()), P.size());
+            label same = 0;
+            while (same < n && before[same] == P[same])
+            {
+                ++same;
+            }
             slot.setSize(P.size());
-            forAll(P, k)
+            for (label k = same; k < P.size(); ++k)
             {
                 const beamSystem::block& b = local
                 (
@@ -285,9 +303,28 @@ void Foam::beamLinearSolvers::schurComplement::exchange
                 );
                 slot[k] = label(&b - local.blocks().cdata());
             }
+            slotsFor_[p] = P;
+            slotsStale_[p] = false;
         }
     }
+    // While the slots and the storage of the values hold (most Newton
+    // iterations), so do the sources: only the sums are made again, in
+    // the same order
     UList<beamSystem::block>& B = local.blocks();
+    List<const void*> storage(nProcs + 1, nullptr);
+    storage[nProcs] = blocks.cdata();
+    forAll(values_, p)
+    {
+        storage[p] = p == me ? nullptr : values_[p].cdata();
+    }
+    if (sourcesHold && storage == sourcesFor_ && sources_.size() == B.size())
+    {
+        addParts(B);
+        return;
+    }
+    sourcesFor_ = storage;
+    sums_.clear();
+    zeros_.clear();
     sources_.setSize(B.size());
     sources_ = nullptr;
     forAll(received_, p)
@@ -310,24 +347,46 @@ void Foam::beamLinearSolvers::schurComplement::exchange
             }
             if (sources_[l] != &B[l])
             {
-                B[l] = *sources_[l];
+                sums_.append(sumPart(-1 - l, sources_[l]));
                 sources_[l] = &B[l];
             }
-            scalar* x = &B[l].nw.xx();
-            const scalar* y = &v->nw.xx();
-            for (int j = 0; j < 36; ++j)
-            {
-                x[j] += y[j];
-            }
+            sums_.append(sumPart(l, v));
         }
     }
     forAll(sources_, l)
     {
         if (!sources_[l])
         {
-            B[l] = beamSystem::block{Zero, Zero, Zero, Zero};
+            zeros_.append(l);
             sources_[l] = &B[l];
         }
+    }
+    addParts(B);
+}
+
+
+void Foam::beamLinearSolvers::schurComplement::addParts
+(
+    UList<beamSystem::block>& B
+) const
+{
+    for (const sumPart& s : sums_)
+    {
+        if (s.first < 0)
+        {
+            B[-1 - s.first] = *s.second;
+            continue;
+        }
+        scalar* x = &B[s.first].nw.xx();
+        const scalar* y = &s.second->nw.xx();
+        for (int j = 0; j < 36; ++j)
+        {
+            x[j] += y[j];
+        }
+    }
+    for (const label l : zeros_)
+    {
+        B[l] = beamSystem::block{Zero, Zero, Zero, Zero};
     }
 }
 
