@@ -78,6 +78,7 @@ SourceFiles
     schurComplementPartition.C
     schurComplementExchange.C
     schurComplementSolve.C
+    schurComplementSeparator.C
 
 \*---------------------------------------------------------------------------*/
 

@@ -12,7 +12,7 @@ License
 Description
     The communication of schurComplement's factorisation: the blocks to
     the ranks of the interiors they touch, with the separator cells that
-    new blocks add, and the separator system on its rank.
+    new blocks add, and the local system of each rank.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,30 +22,6 @@ Description
 #include "UOPstream.H"
 
 #include <algorithm>
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- Add the values (4 tensors) to the block (row, col) of a system
-void addBlock
-(
-    Foam::beamSystem& system,
-    const Foam::label row,
-    const Foam::label col,
-    const Foam::tensor* values
-)
-{
-    Foam::beamSystem::block& b = system(row, col);
-    b.nw += values[0];
-    b.npsi += values[1];
-    b.mw += values[2];
-    b.mpsi += values[3];
-}
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -387,55 +363,6 @@ void Foam::beamLinearSolvers::schurComplement::addParts
     for (const label l : zeros_)
     {
         B[l] = beamSystem::block{Zero, Zero, Zero, Zero};
-    }
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::assembleInterface
-(
-    const List<labelList>& cells,
-    const List<List<labelPair>>& schurPositions,
-    const List<scalarList>& schurValues,
-    const label epoch
-)
-{
-    if (!interface_.valid() || cells != interfaceCells_)
-    {
-        interfaceCells_ = cells;
-        interface_.reset(new beamSystem(separator_.size()));
-    }
-    beamSystem& S = interface_();
-    S.reset();
-    forAll(cells, p)
-    {
-        const List<labelPair>& P = schurPositions[p];
-        forAll(P, b)
-        {
-            const scalar* v = &schurValues[p][36*b];
-            tensor t[4];
-            for (int a = 0; a < 3; ++a)
-            {
-                for (int c = 0; c < 3; ++c)
-                {
-                    t[0].component(3*a + c) = v[6*a + c];
-                    t[1].component(3*a + c) = v[6*a + 3 + c];
-                    t[2].component(3*a + c) = v[6*(3 + a) + c];
-                    t[3].component(3*a + c) = v[6*(3 + a) + 3 + c];
-                }
-            }
-            addBlock
-            (
-                S,
-                separatorIndex_[cells[p][P[b].first()]],
-                separatorIndex_[cells[p][P[b].second()]],
-                t
-            );
-        }
-    }
-    // The separator system follows the pattern epochs of the ranks'
-    if (epoch != epoch_)
-    {
-        S.compact();
     }
 }
 

@@ -11,8 +11,7 @@ License
 
 Description
     schurComplement's solves: the right-hand side reduced to the separator,
-    the separator rank's solution of the separator system, the back
-    substitution and the corrections of all cells on every rank.
+    the back substitution and the corrections of all cells on every rank.
 
 \*---------------------------------------------------------------------------*/
 
@@ -45,57 +44,6 @@ void Foam::beamLinearSolvers::schurComplement::reduce
         }
     }
     interior_.forwardSubstitute(x_);
-}
-
-
-void Foam::beamLinearSolvers::schurComplement::solveInterface
-(
-    List<scalarList>& g,
-    const UList<vector>& Rn,
-    const UList<vector>& Rm
-)
-{
-    const label nS = separator_.size();
-    if (nS == 0)
-    {
-        return;
-    }
-    // S x = -R_S + the ranks' reductions: solveAgain solves for -rn, -rm
-    List<vector> rn(nS), rm(nS), xw, xpsi;
-    forAll(separator_, k)
-    {
-        rn[k] = Rn[separator_[k]];
-        rm[k] = Rm[separator_[k]];
-    }
-    forAll(g, p)
-    {
-        const scalarList& gp = g[p];
-        forAll(interfaceCells_[p], j)
-        {
-            const label k = separatorIndex_[interfaceCells_[p][j]];
-            rn[k] -= vector(gp[6*j], gp[6*j + 1], gp[6*j + 2]);
-            rm[k] -= vector(gp[6*j + 3], gp[6*j + 4], gp[6*j + 5]);
-        }
-    }
-    interfaceSolver_->solveAgain(rn, rm, xw, xpsi);
-    xS_.setSize(6*nS);
-    forAll(separator_, k)
-    {
-        for (int a = 0; a < 3; ++a)
-        {
-            xS_[6*k + a] = xw[k][a];
-            xS_[6*k + 3 + a] = xpsi[k][a];
-        }
-    }
-    forAll(g, p)
-    {
-        scalarList& gp = g[p];
-        forAll(interfaceCells_[p], j)
-        {
-            const label k = separatorIndex_[interfaceCells_[p][j]];
-            std::copy(&xS_[6*k], &xS_[6*k] + 6, &gp[6*j]);
-        }
-    }
 }
 
 
