@@ -263,7 +263,7 @@ void Foam::beamLinearSolvers::schurComplement::exchange
             // to the systems, so new positions mostly follow the old ones
             sourcesHold = false;
             const List<labelPair>& before = slotsFor_[p];
-            const label n = min(min(before.size(), slot.size()), P.size());
+            const label n = min(before.size(), P.size());
             label same = 0;
             while (same < n && before[same] == P[same])
             {
