@@ -9,22 +9,22 @@ W, U and Omega at t = 8 must equal the straight run's within 1e-8
 of the values), and so must the energy.dat rows of the restarted part.
 Also with generalisedAlpha 0.5, whose auxiliary accelerations differ from
 the accelerations: a restart without them would show here. And with
-contact: tutorials/dynamics/beamImpact restarted at t = 0.013 s, in the
-middle of the impact (contacts active at that time), to t = 0.0175 s:
+contact: tutorials/dynamics/beamImpact restarted in the middle of the
+impact (at the first written time from t = 0.013 s where a contact is
+active: the chattering contact moves by a few 1e-5 s with the round-off,
+so each restart time is chosen from the straight run), to t = 0.0175 s:
 W, U, Omega and contactForce as the straight run's (1e-8; contactForce
 relative to its largest value), and the contacts.dat rows of the restart
 (the pairs; their points and forces to 1e-8, the forces of the largest)
 as the straight run's. The same with the augmented Lagrangian (penalty
 1e6 N/m, gapTolerance 5.6e-6 m, nested updates, Newmark;
-tests/regression/beamImpact.py) restarted at t = 0.013 s, where a
-contact holds with a multiplier (484 N), to t = 0.018 s: also the multipliers
+tests/regression/beamImpact.py) restarted where a contact holds with a
+multiplier (the first such written time from 0.013 s), to t = 0.018 s: also the multipliers
 (lambda of uniform/contactState at t = 0.018 s and in the times written
 between, relative to the largest) as the straight run's (1e-8). And
-restarted at t = 0.0142 s, where the pair is tracked but inactive (the
-nested updates keep the contact chattering from 0.0121 s; it is inactive
-from 0.0135 to 0.0148 s: a restart time amid that gap, so that a change
-of the round-off, which shifts the chatter by a few 1e-5 s, keeps it
-inactive), to t = 0.018 s: the same checks. Before the step-owned system dropped the
+restarted where the pair is tracked but inactive (the nested updates
+keep the contact chattering from 0.0121 s, with gaps; the first such
+written time from 0.0138 s), to t = 0.018 s: the same checks. Before the step-owned system dropped the
 blocks a dynamic assembly did not use, that restart differed (U by
 1.2e-2 m/s at 0.018 s): the straight run kept the old contact's blocks in
 the pattern, the restart did not, so the elimination orders differed by
@@ -116,19 +116,48 @@ def tracked(case, t):
     return len(flags), sum(flags)
 
 
-for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
-                    ("augmentedLagrangian", "0.013", "0.018"),
-                    ("augmentedLagrangian", "0.0142", "0.018")):
-    tag = "" if law == "linearPenalty" else "ALM" + t0.replace(".", "")
+def active_rows(case, t):
+    """The contacts.dat rows of time t (the active contacts)."""
+    _, rows = bc.per_step(case, "contacts.dat")
+    return sum(1 for r in rows if abs(float(r[0]) - float(t)) < 1e-9)
+
+
+def holds(case, law, t, between):
+    """Is time t of the straight run what the restart is to start from: a
+    contact that holds (with a multiplier for the augmented Lagrangian),
+    or (between) a tracked pair between two contacts?"""
+    pairs, on = tracked(case, t)
+    if between:
+        return active_rows(case, t) == 0 and pairs >= 1 and on == 0
+    return active_rows(case, t) >= 1 and (law == "linearPenalty"
+                                          or max([0.0] + multipliers(case, t))
+                                          > 0)
+
+
+# The restart time: the first written time of the straight run in a window
+# where its premise holds (the chatter of the contact moves by a few 1e-5 s
+# with the round-off, and a contact holds at a written time or not)
+for law, lo, hi, between, t1, tag in (
+        ("linearPenalty", 0.013, 0.0145, False, "0.0175", ""),
+        ("augmentedLagrangian", 0.013, 0.0145, False, "0.018", "ALMholds"),
+        ("augmentedLagrangian", 0.0138, 0.0146, True, "0.018", "ALMgap")):
     entries = [("system/controlDict", "endTime", t1)]
     straight = bc.prepare("dynamics/beamImpact",
                           "dynamicRestart_impactStraight" + tag, entries)
+    if tag:
+        use_alm(straight)
+    bc.run(straight)
+    t0 = next((t for t in bc.times(straight) if lo <= float(t) <= hi
+               and holds(straight, law, t, between)), None)
+    if t0 is None:
+        check(False, "beamImpact (%s, Newmark): a written time in [%g, %g] s"
+              " where %s" % (law, lo, hi, "the pair is tracked but inactive"
+                             if between else "a contact holds"))
+        continue
     case = bc.prepare("dynamics/beamImpact", "dynamicRestart_impact" + tag,
                       [("system/controlDict", "endTime", t0)])
     if tag:
-        use_alm(straight)
         use_alm(case)
-    bc.run(straight)
     bc.run(case)
     bc.set_entry(os.path.join(case, "system", "controlDict"), "endTime", t1)
     bc.set_entry(os.path.join(case, "system", "controlDict"), "startFrom",
@@ -159,8 +188,7 @@ for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
         and max(abs(float(r[k]) - float(q[k])) for k in (4, 7)) <= 1e-8
         and abs(float(r[9]) - float(q[9])) <= 1e-8*fmax
         for q in at[r[0]]) for r in rb)
-    _, rs = bc.per_step(case, "contacts.dat")
-    active = sum(1 for r in rs if abs(float(r[0]) - float(t0)) < 1e-9)
+    active = active_rows(case, t0)
     lam0 = multipliers(case, t0)
     dl, nl, top = 0.0, 0, max([1.0] + lam0)
     for t in bc.times(case):
@@ -169,15 +197,11 @@ for law, t0, t1 in (("linearPenalty", "0.013", "0.0175"),
             nl += len(lb)
             dl = (float("inf") if len(la) != len(lb) else
                   max([dl] + [abs(x - y) for x, y in zip(la, lb)]))
-    # At 0.013 s a contact holds (with a multiplier for the augmented
-    # Lagrangian); at 0.0142 s, between two contacts, the pair is tracked
-    # but inactive (no multiplier)
-    pairs, on = tracked(case, t0)
-    if t0 == "0.013":
-        held = active >= 1 and (law == "linearPenalty"
-                                or max([0.0] + lam0) > 0)
-    else:
-        held = active == 0 and pairs >= 1 and on == 0
+    # At t0 of the restart, as of the straight run: a contact holds (with
+    # a multiplier for the augmented Lagrangian), or between two contacts
+    # the pair is tracked but inactive (no multiplier)
+    pairs, _ = tracked(case, t0)
+    held = holds(case, law, t0, between)
     check(max(worst.values()) < 1e-8 and same and len(rb) > 0
           and held and dl <= 1e-8*top,
           "beamImpact (%s, Newmark): restart at t = %s s (%d active"

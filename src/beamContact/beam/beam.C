@@ -208,11 +208,16 @@ void Foam::beam::correct(const UList<vector>& dw, const UList<vector>& dpsi)
     forAll(w_, i)
     {
         w_[i] += dw[start_ + i];
-        Lambda_[i] =
-            rotation::orthonormalise
-            (
-                rotation::exp(dpsi[start_ + i]) & Lambda_[i]
-            );
+        Lambda_[i] = rotation::exp(dpsi[start_ + i]) & Lambda_[i];
+    }
+}
+
+
+void Foam::beam::orthonormaliseRotations()
+{
+    for (tensor& Lambda : Lambda_)
+    {
+        Lambda = rotation::orthonormalise(Lambda);
     }
 }
 

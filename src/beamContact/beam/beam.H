@@ -327,6 +327,11 @@ public:
             //- Apply the Newton corrections of the cells of this beam
             void correct(const UList<vector>& dw, const UList<vector>& dpsi);
 
+            //- Make the cells' rotation tensors orthonormal again: the
+            //- round-off drift of the products of a step's corrections
+            //- (once a converged step)
+            void orthonormaliseRotations();
+
             //- The stiffness-proportional damping of the faces: b/dt of
             //- the step, the strains of the step start (keepStrains with
             //- faces())

@@ -298,6 +298,15 @@ void Foam::beamModel::correct
 }
 
 
+void Foam::beamModel::orthonormaliseRotations()
+{
+    for (beam& b : beams_)
+    {
+        b.orthonormaliseRotations();
+    }
+}
+
+
 void Foam::beamModel::storeState()
 {
     const scalar t = mesh_.time().value();

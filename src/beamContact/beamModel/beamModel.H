@@ -333,6 +333,10 @@ public:
             word& patchName
         ) const;
 
+        //- Make the cells' rotations orthonormal again (a converged step:
+        //- the round-off drift of its corrections' products)
+        void orthonormaliseRotations();
+
         //- Store the state as the last converged one
         void storeState();
 

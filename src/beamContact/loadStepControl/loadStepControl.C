@@ -323,6 +323,7 @@ bool Foam::loadStepControl::loop()
     Info<< "    converged in " << newton_.iterations() << " iterations"
         << nl;
 
+    model_.orthonormaliseRotations();
     model_.storeState();
     keepConvergedState();
     log()
