@@ -26,8 +26,16 @@ Description
     assembly did not touch, so that the pattern follows the contacts
     instead of growing with every cell a contact has ever visited.
 
+    In a parallel run every rank holds the rows it assembles; the rows
+    are either summed over the ranks (every rank then holds all) or stay
+    with their ranks, where a linear solver reads only its own rows
+    (rowsStay), and then only the norms are reduced. The norms are those
+    of exactSquareSum: the same bits whether the rows are summed, stay
+    with their ranks, or the run is serial.
+
 SourceFiles
     beamSystem.C
+    beamSystemResiduals.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,6 +48,7 @@ SourceFiles
 #include "FixedList.H"
 #include "DynamicList.H"
 #include "labelPair.H"
+#include "exactSquareSum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -95,6 +104,19 @@ private:
         labelList rowRanks_;
         boolList separator_;
 
+        //- In a parallel run with a partition: do the rows stay with the
+        //- ranks that assemble them (sumResiduals reduces the norms only)?
+        bool rowsStay_;
+
+        //- Did they stay at the last sumResiduals (every other rank's rows
+        //- zero here)?
+        bool rowsStayed_;
+
+        //- The norms of the residuals (residual, force, moment), and are
+        //- they those of the residuals now?
+        mutable FixedList<scalar, 3> norms_;
+        mutable bool normsValid_;
+
         //- Version of the partition (unique across systems, like the
         //- pattern's; 0: none)
         label partitionVersion_;
@@ -115,6 +137,41 @@ private:
         //- Add a rank's part of the residuals, and take the largest of
         //- its maxima (sumResiduals)
         void addPart(const UList<scalar>& part, UList<scalar>& maxima);
+
+        //- The residuals summed over the ranks: a rank's part (the rows
+        //- [offset, offset + nOwned) and the other non-zero rows) to every
+        //- other rank, the parts added in rank order
+        void exchangeRows
+        (
+            const label offset,
+            const label nOwned,
+            UList<scalar>& maxima
+        );
+
+        //- The largest component magnitude (infinite if one is not finite)
+        static scalar largestComponent(const UList<vector>& R);
+
+        //- The fixed-point sum of |2^-e x|^2, 2^e the scale of largest
+        static exactSquareSum squareSum
+        (
+            const UList<vector>& R,
+            const scalar largest
+        );
+
+        //- The norms from the largest components and the sums of Rn, Rm
+        void setNorms
+        (
+            const scalar largestN,
+            const scalar largestM,
+            const exactSquareSum& sumN,
+            const exactSquareSum& sumM
+        ) const;
+
+        //- The norms and maxima over the ranks, the rows left as they are
+        void reduceNorms(UList<scalar>& maxima);
+
+        //- The norms of the rows held here
+        void computeNorms() const;
 
 
 public:
@@ -185,6 +242,7 @@ public:
         {
             Rn_[cell] += n;
             Rm_[cell] += m;
+            normsValid_ = false;
         }
 
         //- The block (row, col), inserted as zero if new
@@ -217,12 +275,20 @@ public:
             return blocks_;
         }
 
-        //- In a parallel run: the residuals become their sums over the
-        //- ranks, the same on every rank (added in rank order), and each
-        //- of maxima its largest over the ranks. A rank's part: the rows
-        //- of its cells [offset, offset + nOwned) and those of other
-        //- ranks' cells that it added to (its contacts with their beams),
-        //- sent in one message to every other rank
+        //- Let the rows stay with the ranks that assemble them (a linear
+        //- solver that reads only its own rows; with a partition only)
+        void rowsStay(const bool stay)
+        {
+            rowsStay_ = stay;
+        }
+
+        //- In a parallel run, after the last addResidual: each of maxima
+        //- becomes its largest over the ranks, and the residuals their
+        //- sums over the ranks, the same on every rank (added in rank
+        //- order; a rank's part: the rows of its cells [offset, offset +
+        //- nOwned) and those of other ranks' cells that it added to, sent
+        //- in one message to every other rank), or, where the rows stay
+        //- (rowsStay and a partition), only the norms are reduced
         void sumResiduals
         (
             const label offset,
@@ -230,27 +296,17 @@ public:
             UList<scalar>& maxima
         );
 
-        //- Euclidean norm of the residual
+        //- The residuals summed over the ranks where they stayed with their
+        //- ranks at the last sumResiduals (a solver that needs them all)
+        void shareRows();
+
+        //- Euclidean norm of the residual (exactSquareSum)
         scalar residualNorm() const;
 
         //- Euclidean norms of the force (N) and of the moment (N m)
         //- equations
-        scalar forceResidualNorm() const
-        {
-            return norm(Rn_);
-        }
-
-        scalar momentResidualNorm() const
-        {
-            return norm(Rm_);
-        }
-
-        //- Euclidean norm of a and b together, scaled against overflow
-        static scalar norm
-        (
-            const UList<vector>& a,
-            const UList<vector>& b = UList<vector>()
-        );
+        scalar forceResidualNorm() const;
+        scalar momentResidualNorm() const;
 
         //- Version of the block pattern: a new value at every insertion or
         //- removal of blocks, never one of an earlier pattern or of

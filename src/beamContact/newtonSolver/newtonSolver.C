@@ -254,6 +254,7 @@ bool Foam::newtonSolver::solve
     )
     {
         timer_.timeIncrement();
+        system_.rowsStay(linearSolver_->ownRowsOnly());
         model.assemble
         (
             system_,

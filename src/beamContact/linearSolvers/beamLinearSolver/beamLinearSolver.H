@@ -189,10 +189,19 @@ public:
         //- Does the solver work on the distributed system of a parallel
         //- run itself (the default: no; New then wraps it in gathered,
         //- which solves on the master)? The distributed system: Jacobian
-        //- the sum of the ranks' blocks, residuals summed (replicated),
+        //- the sum of the ranks' blocks, residuals summed (replicated; or
+        //- each rank's rows only, ownRowsOnly),
         //- corrections of all cells returned on every rank (README,
         //- "Parallel runs"; DEVELOPERS.md)
         virtual bool distributed() const
+        {
+            return false;
+        }
+
+        //- Does a distributed solver read of the residuals only the rows
+        //- each rank assembles (each complete there)? Then they are not
+        //- summed over the ranks (beamSystem::rowsStay), only their norms
+        virtual bool ownRowsOnly() const
         {
             return false;
         }

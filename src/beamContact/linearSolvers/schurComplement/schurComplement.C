@@ -43,6 +43,7 @@ bool Foam::beamLinearSolvers::schurComplement::fallBack(beamSystem& system)
         fallback_ = beamLinearSolver::New(dict);
     }
     fellBack_ = true;
+    system.shareRows();
     const bool ok = fallback_->factorise(system);
     sign_ = ok ? fallback_->determinantSign() : 0;
     return ok;
@@ -60,6 +61,7 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     part_(),
     partitionEpoch_(-1),
     partVersion_(0),
+    rowRank_(),
     local_(),
     renewLocal_(false),
     epoch_(-1),
@@ -77,6 +79,8 @@ Foam::beamLinearSolvers::schurComplement::schurComplement
     sourcesFor_(),
     interior_(dictionary()),
     pending_(false),
+    pendingRn_(nullptr),
+    pendingRm_(nullptr),
     fellBack_(false),
     sign_(0),
     commTime_(0),
@@ -162,7 +166,8 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         {
             OPstream os(Pstream::commsTypes::scheduled, separatorRank());
             os  << ok << interior_.determinantSign() << cells
-                << schurPositions << schurValues << xG;
+                << schurPositions << schurValues << xG
+                << ownSeparatorRows(system.Rn(), system.Rm());
         }
         IPstream is(Pstream::commsTypes::scheduled, separatorRank());
         scalarList solution;
@@ -180,6 +185,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
         List<labelList> C(nProcs);
         List<List<labelPair>> SP(nProcs);
         List<scalarList> SV(nProcs), g(nProcs);
+        List<List<vector>> rows(nProcs);
         C[me] = cells;
         SP[me] = schurPositions;
         SV[me] = schurValues;
@@ -193,7 +199,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             IPstream is(Pstream::commsTypes::scheduled, p);
             bool okP;
             label signP;
-            is >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> g[p];
+            is >> okP >> signP >> C[p] >> SP[p] >> SV[p] >> g[p] >> rows[p];
             allOk = allOk && okP;
             sign *= signP;
         }
@@ -214,7 +220,7 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
             }
             if (solved)
             {
-                solveInterface(g, system.Rn(), system.Rm());
+                solveInterface(g, rows, system.Rn(), system.Rm());
             }
             result = labelPair(solved, solved ? sign*interfaceSign : 0);
         }
@@ -248,8 +254,8 @@ bool Foam::beamLinearSolvers::schurComplement::factorise(beamSystem& system)
     {
         // Kept for a solveAgain with the system's residuals
         pending_ = true;
-        Rn_ = system.Rn();
-        Rm_ = system.Rm();
+        pendingRn_ = system.Rn().cdata();
+        pendingRm_ = system.Rm().cdata();
     }
     return result.first() == 1;
 }

@@ -114,6 +114,10 @@ class schurComplement
         label partitionEpoch_;
         label partVersion_;
 
+        //- The rank that assembles the row of each cell (of the partition
+        //- part_ was made from): a separator row's residual comes from it
+        labelList rowRank_;
+
         //- Per rank the cells whose corrections it computes: its interior
         //- cells ascending (the separator rank's followed by the
         //- separator)
@@ -191,11 +195,11 @@ class schurComplement
         scalarList x_;
 
         //- Does x_ hold the separator solution for the residuals of the
-        //- last factorised system (Rn_, Rm_; the factorisation solves for
-        //- them, sparing a solve() two messages)?
+        //- last factorised system (the lists pendingRn_, pendingRm_; the
+        //- factorisation solves for them, sparing a solve() two messages)?
         bool pending_;
-        List<vector> Rn_;
-        List<vector> Rm_;
+        const vector* pendingRn_;
+        const vector* pendingRm_;
 
         //- The gathered blockLU for systems with a singular interior pivot
         //- block (made on demand), and was the last system solved by it?
@@ -265,13 +269,24 @@ class schurComplement
         //- substituted: its separator part reduced
         void reduce(const UList<vector>& Rn, const UList<vector>& Rm);
 
+        //- The residuals (Rn, Rm of each) of the separator cells whose
+        //- rows this rank assembles, in separator order: all a rank needs
+        //- of the right-hand side are the rows it assembles
+        List<vector> ownSeparatorRows
+        (
+            const UList<vector>& Rn,
+            const UList<vector>& Rm
+        ) const;
+
         //- Separator rank: the separator solution (into xS_) for the
-        //- separator's residuals and the reduced right-hand sides of the
+        //- separator's residuals (each rank's ownSeparatorRows, this
+        //- rank's from Rn, Rm) and the reduced right-hand sides g of the
         //- ranks, and into them (in place, 6 per separator cell of each
         //- rank)
         void solveInterface
         (
             List<scalarList>& g,
+            const UList<List<vector>>& rows,
             const UList<vector>& Rn,
             const UList<vector>& Rm
         );
@@ -303,8 +318,8 @@ public:
         //- result on every rank
         virtual bool factorise(beamSystem& system);
 
-        //- Solve with the (replicated) Rn, Rm; dw, dpsi of all cells on
-        //- every rank
+        //- Solve with Rn, Rm (each rank's rows: those it assembles); dw,
+        //- dpsi of all cells on every rank
         virtual void solveAgain
         (
             const UList<vector>& Rn,
@@ -322,6 +337,13 @@ public:
         virtual bool distributed() const
         {
             return true;
+        }
+
+        //- Each rank's rows only (not after a fall back to the gathered
+        //- blockLU, until a factorisation without it)
+        virtual bool ownRowsOnly() const
+        {
+            return !fellBack_;
         }
 
         //- Wall-clock seconds in communication so far

@@ -36,6 +36,7 @@ void Foam::beamLinearSolvers::schurComplement::partition
     }
     const labelList& rank = given ? system.rowRanks() : own.rank();
     const boolList& separator = given ? system.separator() : own.separator();
+    rowRank_ = rank;
     part_.setSize(system.nCells());
     forAll(part_, c)
     {

@@ -93,9 +93,31 @@ void Foam::beamLinearSolvers::schurComplement::assembleInterface
 }
 
 
+Foam::List<Foam::vector>
+Foam::beamLinearSolvers::schurComplement::ownSeparatorRows
+(
+    const UList<vector>& Rn,
+    const UList<vector>& Rm
+) const
+{
+    const label me = Pstream::myProcNo();
+    DynamicList<vector> rows(2*separator_.size());
+    for (const label c : separator_)
+    {
+        if (rowRank_[c] == me)
+        {
+            rows.append(Rn[c]);
+            rows.append(Rm[c]);
+        }
+    }
+    return List<vector>(std::move(rows));
+}
+
+
 void Foam::beamLinearSolvers::schurComplement::solveInterface
 (
     List<scalarList>& g,
+    const UList<List<vector>>& rows,
     const UList<vector>& Rn,
     const UList<vector>& Rm
 )
@@ -105,12 +127,25 @@ void Foam::beamLinearSolvers::schurComplement::solveInterface
     {
         return;
     }
-    // S x = -R_S + the ranks' reductions: solveAgain solves for -rn, -rm
+    // S x = -R_S + the ranks' reductions: solveAgain solves for -rn, -rm.
+    // R_S: each separator row from the rank that assembles it
+    const label me = Pstream::myProcNo();
     List<vector> rn(nS), rm(nS), xw, xpsi;
+    labelList next(rows.size(), 0);
     forAll(separator_, k)
     {
-        rn[k] = Rn[separator_[k]];
-        rm[k] = Rm[separator_[k]];
+        const label c = separator_[k];
+        const label p = rowRank_[c];
+        if (p == me)
+        {
+            rn[k] = Rn[c];
+            rm[k] = Rm[c];
+        }
+        else
+        {
+            rn[k] = rows[p][next[p]++];
+            rm[k] = rows[p][next[p]++];
+        }
     }
     forAll(g, p)
     {

@@ -129,9 +129,9 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
         fallback_->solveAgain(Rn, Rm, dw, dpsi);
         return;
     }
-    // The residuals of the factorised system (replicated: the same answer
+    // The residuals of the factorised system (its lists: the same answer
     // on every rank): its separator solution is in x_ already
-    if (pending_ && Rn == Rn_ && Rm == Rm_)
+    if (pending_ && Rn.cdata() == pendingRn_ && Rm.cdata() == pendingRm_)
     {
         pending_ = false;
         finish(dw, dpsi);
@@ -153,7 +153,7 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     {
         {
             OPstream os(Pstream::commsTypes::scheduled, separatorRank());
-            os << xG;
+            os << xG << ownSeparatorRows(Rn, Rm);
         }
         IPstream is(Pstream::commsTypes::scheduled, separatorRank());
         scalarList solution;
@@ -164,17 +164,18 @@ void Foam::beamLinearSolvers::schurComplement::solveAgain
     {
         const label nProcs = Pstream::nProcs();
         List<scalarList> g(nProcs);
+        List<List<vector>> rows(nProcs);
         g[me] = xG;
         for (label p = 0; p < nProcs; ++p)
         {
             if (p != me)
             {
                 IPstream is(Pstream::commsTypes::scheduled, p);
-                is >> g[p];
+                is >> g[p] >> rows[p];
             }
         }
         commTime_ += timer.timeIncrement();
-        solveInterface(g, Rn, Rm);
+        solveInterface(g, rows, Rn, Rm);
         interfaceTime_ += timer.timeIncrement();
         for (label p = 0; p < nProcs; ++p)
         {
