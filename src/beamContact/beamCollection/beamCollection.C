@@ -154,16 +154,20 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
         polygon[k] = FixedList<scalar, 2>({::cos(phi), ::sin(phi)});
     }
 
-    // (a parallel run: of this rank's beams, the others' left zero)
+    // (a parallel run: of this rank's beams, the others' left zero; each
+    // beam's first point kept, pointStart being a sum over the beams)
     vectorField centres;
     tensorField triads;
+    label start = 0;
     forAll(*this, bi)
     {
+        const beam& b = operator[](bi);
+        const label first = start;
+        start += (b.nCells() + 1)*nSides_;
         if (!local(bi))
         {
             continue;
         }
-        const beam& b = operator[](bi);
         const scalar R = b.section().radius();
         b.sections(centres, triads);
 
@@ -173,7 +177,7 @@ Foam::tmp<Foam::pointField> Foam::beamCollection::points() const
             const vector d3 = triads[j] & vector(0, 0, 1);
             for (label k = 0; k < nSides_; ++k)
             {
-                pts[pointIndex(bi, j, k)] =
+                pts[first + j*nSides_ + k] =
                     centres[j] + R*(polygon[k][0]*d2 + polygon[k][1]*d3);
             }
         }
