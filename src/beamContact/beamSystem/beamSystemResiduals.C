@@ -62,7 +62,13 @@ void Foam::beamSystem::exchangeRows
     UList<scalar>& maxima
 )
 {
-    // This rank's part; of the other rows those it added to (non-zero)
+    // This rank's part; of the other rows those it added to (non-zero:
+    // each component compared, as vector's != ignores magnitudes below
+    // VSMALL)
+    const auto nonZero = [](const vector& v)
+    {
+        return v.x() != 0 || v.y() != 0 || v.z() != 0;
+    };
     sent_.setSize(3 + maxima.size() + 6*nOwned + 7*(nCells_ - nOwned));
     label k = 0;
     const auto put = [&](const vector& v)
@@ -87,7 +93,7 @@ void Foam::beamSystem::exchangeRows
     forAll(Rn_, c)
     {
         const bool other = c < offset || c >= offset + nOwned;
-        if (other && (Rn_[c] != vector::zero || Rm_[c] != vector::zero))
+        if (other && (nonZero(Rn_[c]) || nonZero(Rm_[c])))
         {
             sent_[k++] = c;
             put(Rn_[c]);
