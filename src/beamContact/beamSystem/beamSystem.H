@@ -173,6 +173,9 @@ private:
         //- The norms of the rows held here
         void computeNorms() const;
 
+        //- Norm i of norms_, computed from the rows if not set
+        scalar norm(const label i) const;
+
 
 public:
 
@@ -301,12 +304,22 @@ public:
         void shareRows();
 
         //- Euclidean norm of the residual (exactSquareSum)
-        scalar residualNorm() const;
+        scalar residualNorm() const
+        {
+            return norm(0);
+        }
 
         //- Euclidean norms of the force (N) and of the moment (N m)
         //- equations
-        scalar forceResidualNorm() const;
-        scalar momentResidualNorm() const;
+        scalar forceResidualNorm() const
+        {
+            return norm(1);
+        }
+
+        scalar momentResidualNorm() const
+        {
+            return norm(2);
+        }
 
         //- Version of the block pattern: a new value at every insertion or
         //- removal of blocks, never one of an earlier pattern or of

@@ -332,33 +332,13 @@ void Foam::beamSystem::shareRows()
 }
 
 
-Foam::scalar Foam::beamSystem::residualNorm() const
+Foam::scalar Foam::beamSystem::norm(const label i) const
 {
     if (!normsValid_)
     {
         computeNorms();
     }
-    return norms_[0];
-}
-
-
-Foam::scalar Foam::beamSystem::forceResidualNorm() const
-{
-    if (!normsValid_)
-    {
-        computeNorms();
-    }
-    return norms_[1];
-}
-
-
-Foam::scalar Foam::beamSystem::momentResidualNorm() const
-{
-    if (!normsValid_)
-    {
-        computeNorms();
-    }
-    return norms_[2];
+    return norms_[i];
 }
 
 

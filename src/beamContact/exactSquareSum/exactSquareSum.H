@@ -21,8 +21,9 @@ Description
     any split of them into partial sums (the ranks of a parallel run, each
     summing the rows it holds, then the partial sums added). The norm is
     then 2^e sqrt(sum) with the sum rounded to a double, about 1e-16
-    relative (the truncated parts of at most 1e8 terms are below 1e-22 of
-    the largest term).
+    relative: the truncated parts (each below 2^-100) of up to 8e7 terms,
+    the most the 128 bits hold, are below 1e-21 of the sum (whose largest
+    term is at least 1/4).
 
     Used by beamSystem for the residual norms, which a parallel run forms
     from the ranks' partial sums without moving the rows.

@@ -197,6 +197,10 @@ class schurComplement
         //- Does x_ hold the separator solution for the residuals of the
         //- last factorised system (the lists pendingRn_, pendingRm_; the
         //- factorisation solves for them, sparing a solve() two messages)?
+        //- The lists are recognised, not their values (a value-by-value
+        //- test could differ between the ranks, whose rows differ): the
+        //- first solveAgain after factorise is solve()'s, for the same
+        //- residuals, and clears it
         bool pending_;
         const vector* pendingRn_;
         const vector* pendingRm_;
